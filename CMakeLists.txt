@@ -23,6 +23,7 @@ option(FF_BUILD_BENCHMARKS "Build the benchmark programs (needs OpenCV)"    ON)
 
 include(cmake/FootfollowFlags.cmake)
 include(GNUInstallDirs)
+include(cmake/FootfollowFirmware.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(hwy REQUIRED)

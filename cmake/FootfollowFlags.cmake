@@ -16,8 +16,10 @@ if(FF_WERROR)
 endif()
 
 option(FF_SANITIZE "Build with ASan+UBSan (host debug)" OFF)
+set(FF_SANITIZER_FLAGS -fsanitize=address,undefined)
 if(FF_SANITIZE)
-  target_compile_options(ff_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
-  target_link_options(ff_flags INTERFACE -fsanitize=address,undefined)
+  target_compile_options(ff_flags INTERFACE ${FF_SANITIZER_FLAGS} -fno-omit-frame-pointer)
+  target_link_options(ff_flags INTERFACE ${FF_SANITIZER_FLAGS})
 endif()
-install(TARGETS ff_flags EXPORT footfollowTargets)
+# Build-time only: never installed or exported (the firmware modules link it through
+# $<BUILD_INTERFACE:>; what their users need, -ffp-contract=off, they carry themselves).

@@ -3,7 +3,7 @@
 #
 #   footfollow::hal        interfaces + codecs: pure, no OS; builds everywhere (also for aarch64 tests)
 #   footfollow::hal_linux  V4L2, ARCOS serial/TCP, SocketCAN + CiA 402, IIO backends
-#   footfollow::hal_sim    fakes, fake Pioneer, simulated world and camera
+#   footfollow::hal_sim    simulated devices: fakes, fake Pioneer, the world, its camera and light sensor
 file(GLOB ff_hal_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/arcos/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cia402/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
 add_library(ff_hal STATIC ${ff_hal_srcs})
@@ -27,11 +27,7 @@ file(GLOB_RECURSE ff_hal_sim_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 if(ff_hal_sim_srcs)
   add_library(ff_hal_sim STATIC ${ff_hal_sim_srcs})
   add_library(footfollow::hal_sim ALIAS ff_hal_sim)
+  # Simulated devices only: the device interfaces and firmware/core's plain types, never the
+  # firmware modules above core nor the Linux backends (tests/architecture checks it).
   target_link_libraries(ff_hal_sim PUBLIC footfollow::hal Threads::Threads PRIVATE footfollow::flags)
-  if(TARGET ff_hal_linux)
-    target_link_libraries(ff_hal_sim PUBLIC footfollow::hal_linux)
-  endif()
-  if(TARGET footfollow::firmware)  # hal/sim/closed_loop runs FirmwareStep against the world
-    target_link_libraries(ff_hal_sim PUBLIC footfollow::firmware)
-  endif()
 endif()

@@ -10,6 +10,8 @@ foreach(d ${ff_fw_test_dirs})
   ff_add_test_dir(NAME test_firmware_${d} DIR ${CMAKE_CURRENT_SOURCE_DIR}/firmware/${d}
                   LIBS ${lib} LABELS "firmware;pure")
 endforeach()
+# The colour suite selects Highway targets itself (the module keeps Highway private).
+target_link_libraries(test_firmware_colour PRIVATE hwy::hwy)
 ff_add_test_dir(NAME test_hal_codecs DIR ${CMAKE_CURRENT_SOURCE_DIR}/hal/codecs
                 LIBS footfollow::hal LABELS "hal;pure")
 
@@ -24,10 +26,10 @@ if(NOT CMAKE_CROSSCOMPILING)
   ff_add_test_dir(NAME test_hal_system DIR ${CMAKE_CURRENT_SOURCE_DIR}/hal/system LIBS ${ff_hal_test_libs} LABELS "hal;system")
   if(TARGET ff_platform)
     ff_add_test_dir(NAME test_platform DIR ${CMAKE_CURRENT_SOURCE_DIR}/platform
-                    LIBS footfollow::platform ${ff_hal_test_libs} LABELS "platform")
+                    LIBS footfollow::platform footfollow::platform_sim ${ff_hal_test_libs} LABELS "platform")
   endif()
   file(GLOB ff_cmake_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
-  # also one level down under hal/ (tests/hal/world, tests/hal/closed_loop have their own CMakeLists.txt)
+  # also one level down under hal/ (tests/hal/world has its own CMakeLists.txt)
   file(GLOB ff_cmake_tests_hal CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hal/*/CMakeLists.txt)
   list(APPEND ff_cmake_tests ${ff_cmake_tests_hal})
   foreach(f ${ff_cmake_tests})

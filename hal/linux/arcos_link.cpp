@@ -1,7 +1,5 @@
 #include "footfollow/hal/linux/arcos_link.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -14,17 +12,15 @@ using arcos::Frame;
 using arcos::TxSlot;
 constexpr std::int64_t kMs = 1'000'000;
 
-void sleepNs(std::int64_t ns) {
-  if (ns <= 0) return;
-  timespec ts{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
-  while (::nanosleep(&ts, &ts) != 0) {
-  }
-}
 int roundToInt(double x) { return static_cast<int>(x < 0 ? x - 0.5 : x + 0.5); }
 }  // namespace
 
-ArcosLink::ArcosLink(ArcosTransport& transport, const ArcosLinkConfig& cfg)
-    : transport_(transport), cfg_(cfg), handshake_(cfg.handshake), pacer_(cfg.min_command_gap_ns) {}
+ArcosLink::ArcosLink(ArcosTransport& transport, Clock& clock, const ArcosLinkConfig& cfg)
+    : transport_(transport), clock_(clock), cfg_(cfg), handshake_(cfg.handshake), pacer_(cfg.min_command_gap_ns) {}
+
+void ArcosLink::waitUntil(std::int64_t t_ns) {
+  if (t_ns > clock_.now_ns()) clock_.sleepUntil(t_ns);
+}
 
 ArcosLink::~ArcosLink() { close(); }
 
@@ -41,7 +37,7 @@ void ArcosLink::pushOther(const Frame& f) {
 
 void ArcosLink::writeFrame(const Frame& f, std::int64_t now) {
   if (!transport_.isOpen()) return;
-  const std::int64_t t_write = fdio::monotonicNs();
+  const std::int64_t t_write = clock_.now_ns();
   if (last_write_ns_ >= 0 && (stats_.min_tx_gap_ns < 0 || t_write - last_write_ns_ < stats_.min_tx_gap_ns))
     stats_.min_tx_gap_ns = t_write - last_write_ns_;
   last_write_ns_ = t_write;
@@ -59,8 +55,8 @@ void ArcosLink::writeFrame(const Frame& f, std::int64_t now) {
 }
 
 bool ArcosLink::writeSpaced(const Frame& f) {
-  sleepNs(pacer_.readyAt() - fdio::monotonicNs());  // at most one gap (5 ms)
-  const std::int64_t t = fdio::monotonicNs();
+  waitUntil(pacer_.readyAt());  // at most one gap (5 ms)
+  const std::int64_t t = clock_.now_ns();
   if (last_write_ns_ >= 0 && (stats_.min_tx_gap_ns < 0 || t - last_write_ns_ < stats_.min_tx_gap_ns))
     stats_.min_tx_gap_ns = t - last_write_ns_;
   last_write_ns_ = t;
@@ -78,7 +74,7 @@ void ArcosLink::flush(std::int64_t now) {
   // A fresh timestamp: `now` may be stale by the time we get here (preemption), and the 5 ms gap
   // must hold between actual writes.
   (void)now;
-  const std::int64_t t = fdio::monotonicNs();
+  const std::int64_t t = clock_.now_ns();
   if (auto f = pacer_.next(t)) writeFrame(*f, t);
 }
 
@@ -237,7 +233,7 @@ void ArcosLink::pump(std::int64_t now) {
 
 Status ArcosLink::open() {
   if (phase_ == Phase::kUp) return {};
-  const std::int64_t t0 = fdio::monotonicNs();
+  const std::int64_t t0 = clock_.now_ns();
   const std::int64_t deadline = t0 + std::int64_t{cfg_.open_timeout_ms} * kMs;
   const bool reopen = cfg_.auto_reopen;
   cfg_.auto_reopen = false;  // open() reports failure instead of retrying forever
@@ -246,7 +242,7 @@ Status ArcosLink::open() {
   phase_ = Phase::kDown;  // so that linkDown() during startConnect only records the fault
   startConnect(t0);
   while (phase_ != Phase::kUp && phase_ != Phase::kDown) {
-    const std::int64_t now = fdio::monotonicNs();
+    const std::int64_t now = clock_.now_ns();
     if (now > deadline) {
       transport_.close();
       phase_ = Phase::kDown;
@@ -254,16 +250,16 @@ Status ArcosLink::open() {
       break;
     }
     pump(now);
-    sleepNs(1 * kMs);
+    waitUntil(clock_.now_ns() + 1 * kMs);
   }
   cfg_.auto_reopen = reopen;
   if (phase_ == Phase::kUp) {
     // Drain the setup commands before returning, so that the caller's first send() is not queued.
     while (fifo_len_ > 0 || pacer_.pending()) {
-      const std::int64_t now = fdio::monotonicNs();
+      const std::int64_t now = clock_.now_ns();
       pump(now);
       if (phase_ != Phase::kUp) break;
-      sleepNs(1 * kMs);
+      waitUntil(clock_.now_ns() + 1 * kMs);
     }
     if (phase_ == Phase::kUp) return {};
   }
@@ -286,12 +282,12 @@ Status ArcosLink::enableMotors(bool on) {
   }
   if (!replaced) pushOther(arcos::enable(on));
   have_last_cmd_ = false;
-  flush(fdio::monotonicNs());
+  flush(clock_.now_ns());
   return notUp();
 }
 
 Status ArcosLink::send(const WheelCommand& cmd) {
-  const std::int64_t now = fdio::monotonicNs();
+  const std::int64_t now = clock_.now_ns();
   if (auto s = notUp(); !s) return s;
   const bool finite = detmath::isFinite(cmd.v_mps) && detmath::isFinite(cmd.w_radps);
   const float v = finite ? std::clamp(cmd.v_mps, -cfg_.max_v_mps, cfg_.max_v_mps) : 0.0f;
@@ -333,13 +329,13 @@ void ArcosLink::stopNow() {
   have_last_cmd_ = true;
   sends_since_refresh_ = 0;
   // STOP goes out now: wait out the rest of the 5 ms gap if needed (at most 5 ms).
-  sleepNs(pacer_.readyAt() - fdio::monotonicNs());
-  const std::int64_t t = fdio::monotonicNs();
+  waitUntil(pacer_.readyAt());
+  const std::int64_t t = clock_.now_ns();
   if (auto f = pacer_.next(t)) writeFrame(*f, t);
 }
 
 Result<MotorState> ArcosLink::poll() {
-  pump(fdio::monotonicNs());
+  pump(clock_.now_ns());
   if (auto s = notUp(); !s) return fail(s.error());
   MotorState st = tracker_.state();
   st.checksum_errors = decoder_.stats().checksum_errors;

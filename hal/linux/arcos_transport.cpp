@@ -5,19 +5,11 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <ctime>
+
+#include "footfollow/hal/linux/linux_clock.hpp"
 
 namespace ff::hal {
-
-ArcosTransport::~ArcosTransport() = default;
-
 namespace fdio {
-
-std::int64_t monotonicNs() noexcept {
-  timespec ts{};
-  ::clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 Result<std::size_t> readFd(int fd, std::span<std::uint8_t> out, int timeout_ms, int& err) noexcept {
   if (fd < 0) return fail(Fault::kIo);
@@ -47,7 +39,7 @@ Result<std::size_t> readFd(int fd, std::span<std::uint8_t> out, int timeout_ms, 
 
 Status writeFd(int fd, std::span<const std::uint8_t> bytes, int timeout_ms, bool socket, int& err) noexcept {
   if (fd < 0) return fail(Fault::kIo);
-  const std::int64_t deadline = monotonicNs() + std::int64_t{timeout_ms} * 1'000'000;
+  const std::int64_t deadline = monotonicNowNs() + std::int64_t{timeout_ms} * 1'000'000;
   std::size_t done = 0;
   while (done < bytes.size()) {
     ssize_t n = socket ? ::send(fd, bytes.data() + done, bytes.size() - done, MSG_NOSIGNAL)
@@ -61,7 +53,7 @@ Status writeFd(int fd, std::span<const std::uint8_t> bytes, int timeout_ms, bool
       err = errno;
       return fail(Fault::kIo);
     }
-    const std::int64_t left_ms = (deadline - monotonicNs()) / 1'000'000;
+    const std::int64_t left_ms = (deadline - monotonicNowNs()) / 1'000'000;
     if (left_ms <= 0) return fail(Fault::kTimeout);
     pollfd p{fd, POLLOUT, 0};
     const int r = ::poll(&p, 1, static_cast<int>(left_ms));

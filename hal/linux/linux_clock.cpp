@@ -5,11 +5,13 @@
 
 namespace ff::hal {
 
-std::int64_t LinuxClock::now_ns() const {
+std::int64_t monotonicNowNs() noexcept {
   timespec ts{};
   ::clock_gettime(CLOCK_MONOTONIC, &ts);
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
+
+std::int64_t LinuxClock::now_ns() const { return monotonicNowNs(); }
 
 void LinuxClock::sleepUntil(std::int64_t t_ns) {
   if (t_ns <= 0) return;

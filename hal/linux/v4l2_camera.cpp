@@ -6,7 +6,6 @@
 #include <poll.h>
 #include <sys/ioctl.h>
 #include <sys/mman.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -21,12 +20,6 @@ int xioctl(int fd, unsigned long req, void* arg) {
     r = ::ioctl(fd, req, arg);
   } while (r < 0 && errno == EINTR);
   return r;
-}
-
-std::int64_t monotonicNs() {
-  timespec ts{};
-  ::clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
 }
 
 bool finiteF(float x) { return x == x && x - x == 0.0f; }
@@ -201,11 +194,11 @@ void V4l2Camera::markLost() {
   lost_ = true;
   unmapAndClose();
   backoff_ms_ = cfg_.reopen_backoff_min_ms;
-  next_retry_ns_ = monotonicNs() + static_cast<std::int64_t>(backoff_ms_) * 1000000;
+  next_retry_ns_ = clock_.now_ns() + static_cast<std::int64_t>(backoff_ms_) * 1000000;
 }
 
 Status V4l2Camera::tryReopen() {
-  const std::int64_t now = monotonicNs();
+  const std::int64_t now = clock_.now_ns();
   if (now < next_retry_ns_) return fail(Fault::kIo);
   if (auto s = openDevice(); !s || !streamOn()) {
     unmapAndClose();
@@ -239,7 +232,7 @@ Result<Frame> V4l2Camera::acquire(int timeout_ms) {
     if (errno == ENODEV || errno == EIO || errno == EPIPE) markLost();
     return fail(Fault::kIo);
   }
-  const std::int64_t now = monotonicNs();
+  const std::int64_t now = clock_.now_ns();
   const int idx = static_cast<int>(b.index);
   if (idx < 0 || idx >= n_bufs_) return fail(Fault::kProtocol);
   bufs_[idx].queued = false;

@@ -12,7 +12,7 @@
 
 #include <array>
 #include <cerrno>
-#include <ctime>
+#include <chrono>
 
 namespace ff::hal::sim {
 namespace {
@@ -37,12 +37,6 @@ FakePioneer::~FakePioneer() {
   if (!symlink_.empty()) ::unlink(symlink_.c_str());
   if (client_fd_ >= 0) ::close(client_fd_);
   if (listen_fd_ >= 0) ::close(listen_fd_);
-}
-
-std::int64_t FakePioneer::nowNs() {
-  timespec ts{};
-  ::clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
 Status FakePioneer::openPty(const std::string& symlink_path) {
@@ -76,6 +70,9 @@ void FakePioneer::closePty() {
   if (master_fd_ >= 0) ::close(master_fd_);
   if (slave_fd_ >= 0) ::close(slave_fd_);
   master_fd_ = slave_fd_ = -1;
+  const std::size_t lost = robot_.output().size();  // never reaches anyone: counted as dropped
+  bytes_tx_ += lost;
+  bytes_dropped_ += lost;
   robot_.clearOutput();
 }
 
@@ -126,7 +123,6 @@ void FakePioneer::service(std::int64_t t_ns) {
 }
 
 void FakePioneer::serviceLocked(std::int64_t t_ns) {
-  std::array<std::uint8_t, 512> buf{};
   if (listen_fd_ >= 0 && client_fd_ < 0) {
     const int c = ::accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (c >= 0) {
@@ -136,10 +132,18 @@ void FakePioneer::serviceLocked(std::int64_t t_ns) {
     }
   }
   const bool mismatch = baudMismatch();
+  receiveLocked(mismatch, t_ns);
+  robot_.step(t_ns);
+  transmitLocked(mismatch);
+}
+
+void FakePioneer::receiveLocked(bool mismatch, std::int64_t t_ns) {
+  std::array<std::uint8_t, 512> buf{};
   if (master_fd_ >= 0) {
     for (int i = 0; i < 16; ++i) {
       const ssize_t n = ::read(master_fd_, buf.data(), buf.size());
       if (n <= 0) break;
+      bytes_rx_ += static_cast<std::uint64_t>(n);
       if (!mismatch) robot_.receive(std::span<const std::uint8_t>(buf.data(), static_cast<std::size_t>(n)), t_ns);
     }
   }
@@ -147,6 +151,7 @@ void FakePioneer::serviceLocked(std::int64_t t_ns) {
     for (int i = 0; i < 16; ++i) {
       const ssize_t n = ::recv(client_fd_, buf.data(), buf.size(), 0);
       if (n > 0) {
+        bytes_rx_ += static_cast<std::uint64_t>(n);
         robot_.receive(std::span<const std::uint8_t>(buf.data(), static_cast<std::size_t>(n)), t_ns);
         continue;
       }
@@ -158,36 +163,46 @@ void FakePioneer::serviceLocked(std::int64_t t_ns) {
       break;
     }
   }
-  robot_.step(t_ns);
+}
+
+void FakePioneer::transmitLocked(bool mismatch) {
   auto out = robot_.output();
   if (out.empty()) return;
+  const auto sent = [&](std::size_t n) {
+    robot_.consume(n);
+    bytes_tx_ += n;
+  };
+  const auto dropped = [&](std::size_t n) {
+    sent(n);
+    bytes_dropped_ += n;
+  };
   if (master_fd_ >= 0) {
     if (mismatch) {
-      robot_.consume(out.size());
+      dropped(out.size());
       return;
     }
     const ssize_t n = ::write(master_fd_, out.data(), out.size());
-    if (n > 0) robot_.consume(static_cast<std::size_t>(n));
-    else if (n < 0 && errno != EAGAIN) robot_.consume(out.size());
+    if (n > 0) sent(static_cast<std::size_t>(n));
+    else if (n < 0 && errno != EAGAIN) dropped(out.size());
   } else if (client_fd_ >= 0) {
     const ssize_t n = ::send(client_fd_, out.data(), out.size(), MSG_NOSIGNAL);
-    if (n > 0) robot_.consume(static_cast<std::size_t>(n));
+    if (n > 0) sent(static_cast<std::size_t>(n));
   } else {
-    robot_.consume(out.size());  // nobody attached: bytes fall on the floor
+    dropped(out.size());  // nobody attached: bytes fall on the floor
   }
 }
 
 void FakePioneer::run() {
   while (running_.load(std::memory_order_relaxed)) {
-    service(nowNs());
-    timespec ts{0, 1'000'000};
-    ::nanosleep(&ts, nullptr);
+    service(clock_->now_ns());
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));  // pacing only (wall time)
   }
 }
 
-Status FakePioneer::startThread() {
+Status FakePioneer::startThread(Clock& clock) {
   if (running_.exchange(true)) return {};
-  service(nowNs());
+  clock_ = &clock;
+  service(clock.now_ns());
   thread_ = std::thread([this] { run(); });
   return {};
 }
@@ -199,7 +214,11 @@ void FakePioneer::stopThread() {
 
 FakeGroundTruth FakePioneer::truth() const {
   std::lock_guard<std::mutex> lock(mu_);
-  return robot_.truth();
+  FakeGroundTruth t = robot_.truth();
+  t.bytes_rx = bytes_rx_;
+  t.bytes_tx = bytes_tx_;
+  t.bytes_dropped = bytes_dropped_;
+  return t;
 }
 
 std::size_t FakePioneer::commandCount() const {

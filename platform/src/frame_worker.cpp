@@ -8,9 +8,10 @@ Status FrameWorker::once() noexcept {
     if (f.error() != Fault::kTimeout) errors_.fetch_add(1, std::memory_order_relaxed);
     return fail(f.error());
   }
+  const std::int64_t t_start = w_.clock->now_ns();
   StepInputs in;
   in.frame = &*f;
-  in.t_ns = w_.clock->now_ns();
+  in.t_ns = f->t_capture_ns;
   if (w_.light != nullptr) {
     in.illuminance_lx = w_.light->illuminance_lx.load(std::memory_order_relaxed);
     in.light_ok = !w_.light->failed.load(std::memory_order_relaxed);
@@ -21,24 +22,25 @@ Status FrameWorker::once() noexcept {
   w_.camera->release(*f);
   o.frame_seq = f->sequence;
   o.t_capture_ns = f->t_capture_ns;
-  o.step_ns = t_done - in.t_ns;
+  o.step_ns = t_done - t_start;
   o.t_done_ns = t_done > 0 ? t_done : 1;
   w_.out->write(o);
-  if (w_.perf_step != nullptr) w_.perf_step->sample(in.t_ns, o.step_ns);
+  last_ = o;
+  if (w_.perf_step != nullptr) w_.perf_step->sample(t_start, o.step_ns);
   frames_.fetch_add(1, std::memory_order_relaxed);
   return {};
 }
 
-void FrameWorker::start() {
+bool FrameWorker::start(const RtSettings& rt) {
   quit_ = false;
-  thread_ = std::thread([this] {
+  return thread_.start(rt, [this] {
     while (!quit_.load(std::memory_order_acquire)) (void)once();
   });
 }
 
 void FrameWorker::stop() noexcept {
   quit_.store(true, std::memory_order_release);
-  if (thread_.joinable()) thread_.join();
+  thread_.join();
 }
 
 }  // namespace ff::platform

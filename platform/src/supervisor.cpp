@@ -25,6 +25,8 @@ Fault Supervisor::check(const TickInputs& in) noexcept {
     f = Fault::kOverrun;
   } else if (cfg_.light_required && (in.light_failed || now - in.t_last_light_ns > cfg_.light_timeout_ns)) {
     f = Fault::kLightSensor;
+  } else if (in.internal_errors != 0) {
+    f = Fault::kInternal;
   } else if (cfg_.stop_on_target_lost && in.mode == FollowMode::kLost) {
     f = Fault::kTrackLost;
   } else if (in.mode == FollowMode::kStopped) {

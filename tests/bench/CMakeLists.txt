@@ -39,8 +39,8 @@ if(FF_BUILD_BENCHMARKS AND TARGET ff_hal_sim)
   endif()
 endif()
 
-# bench_sim_speed: the lock-step closed loop, simulated s per wall s and per CPU s (issue 5, item 7).
-if(TARGET ff_hal_sim)
+# bench_sim_speed: the simulated run of the robot's program, simulated s per wall s and per CPU s.
+if(TARGET ff_platform_sim)
   add_executable(bench_sim_speed bench_sim_speed.cpp)
-  target_link_libraries(bench_sim_speed PRIVATE footfollow::hal_sim footfollow::firmware footfollow::flags)
+  target_link_libraries(bench_sim_speed PRIVATE footfollow::platform_sim footfollow::flags)
 endif()

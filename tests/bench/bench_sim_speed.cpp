@@ -1,9 +1,10 @@
-// bench_sim_speed: how much faster than real time the lock-step closed loop runs (issue 5, item 7).
+// bench_sim_speed: how much faster than real time the simulated run of the robot's program goes.
 // A standard run: seed 1, the paper's light profile, H', 20 simulated seconds (background,
-// acquisition, following), the full chain (renderer, FirmwareStep, ArcosLink over a pty, fake
-// Pioneer stepped in simulated time). Prints simulated s / wall s and simulated s / CPU s (the
-// process is single-threaded, so CPU time is one core's time even on a loaded machine), with the
-// wall-time split render / firmware (vision + control) / link, for 1 ray per pixel and per 2x2.
+// acquisition, following), the whole program (vision step, 50 Hz control loop, supervisor,
+// ArcosLink over a pty) against the simulated devices (world camera, light sensor, fake Pioneer)
+// in lock-step simulated time, with the default configuration. Prints simulated s / wall s and
+// simulated s / CPU s (the process is single-threaded, so CPU time is one core's time even on a
+// loaded machine), with the wall time of the vision step, for 1 ray per pixel and per 2x2.
 // Peer: real time (ratio 1). Goal: >= 10x on one core. Not a test.
 // Usage: bench_sim_speed [simulated s = 20] [reps = 1]; with reps > 1 each mode is run reps times
 // and the run with the least CPU time is printed (the machine is shared; that run is the least
@@ -12,8 +13,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
-#include "footfollow/hal/sim/closed_loop/closed_loop.hpp"
+#include "footfollow/platform/sim/sim_run.hpp"
 
 namespace {
 double clockS(clockid_t id) {
@@ -24,13 +26,12 @@ double clockS(clockid_t id) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace ff::hal::closed_loop;
+  using namespace ff::platform::sim;
   const double duration = argc > 1 ? std::atof(argv[1]) : 20.0;
   int reps = argc > 2 ? std::atoi(argv[2]) : 1;
   reps = reps < 1 ? 1 : (reps > 15 ? 15 : reps);
   std::printf("bench_sim_speed: standard run (seed 1, paper profile, H'), %.0f simulated s\n", duration);
-  std::printf("%-7s %8s %8s %8s %10s %10s %9s %9s %9s\n", "rays", "sim_s", "wall_s", "cpu_s", "sim/wall", "sim/cpu", "render_s",
-              "fw_s", "link_s");
+  std::printf("%-7s %8s %8s %8s %10s %10s %9s\n", "rays", "sim_s", "wall_s", "cpu_s", "sim/wall", "sim/cpu", "vision_s");
   for (int block : {1, 2}) {
     struct Run {
       double wall = 0.0, cpu = 0.0;
@@ -38,15 +39,15 @@ int main(int argc, char** argv) {
     };
     Run best{}, all[15];
     for (int k = 0; k < reps; ++k) {
-      ClosedLoopConfig c;
-      c.scenario.seed = 1;
-      c.duration_s = duration;
-      c.geometryBlock_px = block;
-      const char* why = nullptr;
+      SimRunConfig c;
+      c.program.sim.seed = 1;
+      c.program.sim.duration_s = duration;
+      c.program.sim.geometry_block_px = block;
+      std::string why;
       const double w0 = clockS(CLOCK_MONOTONIC), c0 = clockS(CLOCK_PROCESS_CPUTIME_ID);
-      auto s = ClosedLoopSim::create(c, nullptr, &why);
+      auto s = SimRun::create(c, &why);
       if (!s) {
-        std::fprintf(stderr, "bench_sim_speed: %s\n", why ? why : "create failed");
+        std::fprintf(stderr, "bench_sim_speed: %s\n", why.c_str());
         return 1;
       }
       while (!(*s)->done()) {
@@ -67,11 +68,11 @@ int main(int argc, char** argv) {
     for (int k = 0; k < reps; ++k) ratios[k] = all[k].r.simulated_s / all[k].cpu;
     for (int i = 1; i < reps; ++i)
       for (int j = i; j > 0 && ratios[j] < ratios[j - 1]; --j) { const double t = ratios[j]; ratios[j] = ratios[j - 1]; ratios[j - 1] = t; }
-    std::printf("%-7s %8.1f %8.2f %8.2f %9.2fx %9.2fx %9.2f %9.2f %9.2f", block == 1 ? "1/px" : "1/2x2", r.simulated_s, best.wall,
-                best.cpu, r.simulated_s / best.wall, r.simulated_s / best.cpu, r.renderWall_s, r.visionWall_s, r.linkWall_s);
+    std::printf("%-7s %8.1f %8.2f %8.2f %9.2fx %9.2fx %9.2f", block == 1 ? "1/px" : "1/2x2", r.simulated_s, best.wall, best.cpu,
+                r.simulated_s / best.wall, r.simulated_s / best.cpu, r.visionWall_s);
     if (reps > 1) std::printf("   (median sim/cpu of %d: %.2fx)", reps, ratios[reps / 2]);
     std::printf("\n");
   }
-  std::printf("(wall includes create/handshake; the split is wall time inside step(); sim/cpu is the one-core figure)\n");
+  std::printf("(wall includes create/handshake; vision_s is wall time in the vision step (the world renders in it); sim/cpu is the one-core figure)\n");
   return 0;
 }

@@ -5,5 +5,6 @@ add_test(NAME install_package_config
     -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-check
+    -DSANITIZE=${FF_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
 set_tests_properties(install_package_config PROPERTIES LABELS "install" TIMEOUT 600)

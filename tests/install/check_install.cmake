@@ -1,10 +1,39 @@
-# cmake -P script: install BUILD_DIR to WORK_DIR/prefix, build CONSUMER_DIR against it, run it.
+# cmake -P script: install BUILD_DIR to WORK_DIR/prefix, check the exported usage requirements,
+# build CONSUMER_DIR against it, run it.
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
                 RESULT_VARIABLE rc OUTPUT_QUIET)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "install failed: ${rc}")
 endif()
+# The export carries what consumers need and nothing of our build: -ffp-contract=off and
+# EIGEN_DONT_VECTORIZE (they change results and layouts in our headers), never the warning
+# flags target (sanitizer link options only from a sanitized build: its archives need them).
+file(GLOB_RECURSE targets_files ${WORK_DIR}/prefix/*/footfollowTargets*.cmake)
+if(NOT targets_files)
+  message(FATAL_ERROR "no footfollowTargets*.cmake installed")
+endif()
+set(exported "")
+foreach(f ${targets_files})
+  file(READ ${f} text)
+  string(APPEND exported "${text}")
+endforeach()
+foreach(needed "-ffp-contract=off" "EIGEN_DONT_VECTORIZE" "Eigen3::Eigen" "footfollow::firmware")
+  string(FIND "${exported}" "${needed}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the installed export lacks ${needed}")
+  endif()
+endforeach()
+set(leaks "footfollow::flags" "-Wall" "-Werror" "-Wconversion")
+if(NOT SANITIZE)
+  list(APPEND leaks "-fsanitize")
+endif()
+foreach(leak ${leaks})
+  string(FIND "${exported}" "${leak}" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "the installed export leaks the build's ${leak}")
+  endif()
+endforeach()
 execute_process(COMMAND ${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/consumer
                 -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DCMAKE_BUILD_TYPE=Release RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)

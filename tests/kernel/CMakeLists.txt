@@ -7,16 +7,32 @@
 if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   return()
 endif()
+# The guest programs cannot be sanitized: the HAL archives they link are instrumented, and the
+# sanitizer runtimes do not link -static. The sanitizer build has no kernel-in-the-loop test.
+if(FF_SANITIZE)
+  message(STATUS "kernel_in_the_loop: not built under FF_SANITIZE (static guest programs)")
+  return()
+endif()
 
+# The simulated world (the light sensor contract's WorldLightSensor, the camera contract's world
+# camera), compiled in like the fakes.
+file(GLOB ff_kernel_world_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/hal/sim/world/*.cpp
+     ${PROJECT_SOURCE_DIR}/hal/sim/world_camera.cpp)
 set(ff_kernel_test_srcs
   ${PROJECT_SOURCE_DIR}/tests/hal/contract/camera_contract_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/hal/contract/light_sensor_contract_test.cpp
+  # The MotorLink contract's checks, with its FakeMotorLink and CiA 402 (socketpair, vcan0) rigs;
+  # the ARCOS rigs (pty/TCP to the fake Pioneer) run on the host only.
+  ${PROJECT_SOURCE_DIR}/tests/hal/contract/motor_link_contract_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/hal/contract/motor_link_can_contract_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/kernel_figures_test.cpp
   # The fakes are compiled in directly so this target does not depend on the rest of hal/sim.
   ${PROJECT_SOURCE_DIR}/hal/sim/cia402_drive_fake.cpp
   ${PROJECT_SOURCE_DIR}/hal/sim/fake_iio.cpp
-  ${PROJECT_SOURCE_DIR}/hal/sim/sim_camera.cpp)
+  ${PROJECT_SOURCE_DIR}/hal/sim/fake_motor_link.cpp
+  ${PROJECT_SOURCE_DIR}/hal/sim/sim_camera.cpp
+  ${PROJECT_SOURCE_DIR}/hal/sim/sim_clock.cpp
+  ${ff_kernel_world_srcs})
 add_executable(ff_kernel_hal_tests ${ff_kernel_test_srcs})
 # The HAL archives are linked by file, not by target: the targets' link interface carries
 # shared-only libraries (libhwy.so via the firmware core) that a static link cannot take, and
@@ -32,7 +48,8 @@ target_link_options(ff_kernel_hal_tests PRIVATE -static)
 # Driver timestamp -> firmware output on vivid. Dynamically linked (libhwy is shared-only); the
 # harness copies its shared libraries and the dynamic loader into the initramfs.
 add_executable(ff_kernel_firmware_latency ${CMAKE_CURRENT_SOURCE_DIR}/firmware_latency_main.cpp)
-target_link_libraries(ff_kernel_firmware_latency PRIVATE footfollow::firmware footfollow::hal_linux footfollow::flags)
+# hwy::hwy: it prints the Highway target (the firmware keeps Highway private).
+target_link_libraries(ff_kernel_firmware_latency PRIVATE footfollow::firmware footfollow::hal_linux hwy::hwy footfollow::flags)
 
 add_test(NAME kernel_in_the_loop
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-kernel-tests

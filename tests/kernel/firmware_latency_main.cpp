@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "footfollow/follow/firmware_step.hpp"
+#include "footfollow/hal/linux/linux_clock.hpp"
 #include "footfollow/hal/linux/v4l2_camera.hpp"
 #include "hwy/targets.h"
 #include "latency_summary.hpp"
@@ -56,7 +57,8 @@ int main() {
   c.width_px = kWidthPx;
   c.height_px = kHeightPx;
   c.fps = kFps;
-  ff::hal::V4l2Camera cam(c);
+  ff::hal::LinuxClock clock;
+  ff::hal::V4l2Camera cam(c, clock);
   if (const ff::Status s = cam.open(); !s) {
     std::printf("FAIL firmware_latency: open %s: %s\n", dev, ff::faultName(s.error()));
     return 1;

@@ -40,7 +40,8 @@ void captureFigures(int w, int h, int fps, int frames) {
   c.width_px = w;
   c.height_px = h;
   c.fps = fps;
-  V4l2Camera cam(c);
+  LinuxClock clock;
+  V4l2Camera cam(c, clock);
   ASSERT_TRUE(cam.open());
   const V4l2Info& info = cam.info();
   std::printf("FF-FIGURE vivid driver=%s card=\"%s\" formats=%d yuyv=%d sizes=", info.driver.data(), info.card.data(),
@@ -140,7 +141,8 @@ TEST(KernelFigures, VividUnplugIsReportedAndReopenedWithBackoff) {
   c.height_px = 360;
   c.fps = 30;
   c.reopen_backoff_min_ms = 50;
-  V4l2Camera cam(c);
+  LinuxClock clock;
+  V4l2Camera cam(c, clock);
   ASSERT_TRUE(cam.open());
   ASSERT_TRUE(cam.start());
   for (int i = 0; i < 3; ++i) {

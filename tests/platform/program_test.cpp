@@ -18,6 +18,7 @@
 #include <string>
 #include <thread>
 
+#include "footfollow/hal/linux/linux_clock.hpp"
 #include "footfollow/hal/sim/fake_pioneer.hpp"
 
 namespace {
@@ -108,7 +109,7 @@ class Program : public ::testing::Test {
   void SetUp() override {
     if (::access(programPath().c_str(), X_OK) != 0) GTEST_SKIP() << "footfollow not built at " << programPath();
     ASSERT_TRUE(fake_.openPty().has_value());
-    ASSERT_TRUE(fake_.startThread().has_value());
+    ASSERT_TRUE(fake_.startThread(clock_).has_value());
   }
   void TearDown() override { fake_.stopThread(); }
   bool waitMoving(std::chrono::milliseconds timeout) {
@@ -119,6 +120,7 @@ class Program : public ::testing::Test {
     }
     return false;
   }
+  ff::hal::LinuxClock clock_;
   ff::hal::sim::FakePioneer fake_;
 };
 
@@ -152,7 +154,7 @@ TEST_F(Program, SigkillLeavesTheRobotToItsOwnWatchdog) {
   Child c = spawn(writeConfig("kill", fake_.devicePath()), "kill");
   ASSERT_TRUE(waitMoving(8s)) << slurp(c.err_path);
   const auto t_kill = std::chrono::steady_clock::now();
-  const std::int64_t t_kill_ns = ff::hal::sim::FakePioneer::nowNs();
+  const std::int64_t t_kill_ns = clock_.now_ns();
   ::kill(c.pid, SIGKILL);
   EXPECT_EQ(waitExit(c, 2s), 128 + SIGKILL);
   bool stopped = false;
@@ -180,7 +182,7 @@ TEST_F(Program, BadConfigExitsNonZeroWithoutTraffic) {
   Child c = spawn(cfg, "bad");
   EXPECT_EQ(waitExit(c, 5s), 2);
   const std::string err = slurp(c.err_path);
-  EXPECT_NE(err.find("'limits.v_max_mps' must be number in [0, 1.5] (got 9)"), std::string::npos) << err;
+  EXPECT_NE(err.find("'limits.v_max_mps' must be number in [0.05, 1.5] m/s (got 9)"), std::string::npos) << err;
   std::this_thread::sleep_for(200ms);
   EXPECT_EQ(fake_.commandCount(), 0u) << "a bad config must not talk to the robot at all";
 }

@@ -74,7 +74,11 @@ class StopTimes : public ::testing::Test {
     fw.acquire_timeout_ms = 100;
     frames_ = std::make_unique<FrameWorker>(fw);
     (void)camera_.start();
-    frames_->start();
+    RtSettings vision;  // as the program: SCHED_FIFO below the tick (falls back when refused)
+    vision.priority = 70;
+    vision.lock_memory = false;
+    vision.prefault_stack_bytes = 64 * 1024;
+    ASSERT_TRUE(frames_->start(vision));
     ControlLoopWiring w;
     w.clock = &clock_;
     w.link = &link_;

@@ -210,9 +210,9 @@ TEST(ZeroAlloc, RealTimeStackWithArcosLinkToTheFakePioneer) {
   hal::LinuxClock clock;
   hal::sim::FakePioneer fake;
   ASSERT_TRUE(fake.openPty().has_value());
-  ASSERT_TRUE(fake.startThread().has_value());
+  ASSERT_TRUE(fake.startThread(clock).has_value());
   hal::SerialPort port(fake.devicePath());
-  hal::ArcosLink link(port);
+  hal::ArcosLink link(port, clock);
   ASSERT_TRUE(link.open().has_value());
   GreySource grey;
   hal::sim::SimCameraConfig scfg;

@@ -19,8 +19,12 @@ Result<CameraModel> CameraModel::create(const CameraParams& p) noexcept {
 
   CameraModel c;
   c.p_ = p;
-  c.sin_t_ = dm::sin(m.tilt_rad);
-  c.cos_t_ = dm::cos(m.tilt_rad);
+  const double sin_t = dm::sin(m.tilt_rad), cos_t = dm::cos(m.tilt_rad);
+  // X_cam = [1, 0, 0], Y_cam = [0, cos t, -sin t], Z_cam = [0, sin t, cos t] (columns).
+  c.camera_to_axle_ << 1.0, 0.0, 0.0,
+                       0.0, cos_t, sin_t,
+                       0.0, -sin_t, cos_t;
+  c.origin_m_ = Eigen::Vector3d(m.lateral_m, 0.0, m.forward_m);
   auto g = c.groundFromCentred(Vec2{0.0, 0.0});
   if (!g) return fail(Fault::kBadArgument);  // optical axis does not meet the ground (tilt ~ 0)
   auto v = c.virtualFromGround(*g);
@@ -37,14 +41,12 @@ Vec2 CameraModel::centred(double u_px, double v_px) const noexcept {
 Result<GroundPoint> CameraModel::groundFromCentred(Vec2 xy) const noexcept {
   if (!dm::isFinite(xy.x) || !dm::isFinite(xy.y)) return fail(Fault::kBadArgument);
   const double f = p_.intrinsics.f_px;
-  // Ray direction in the axle frame: x * X_cam + y * Y_cam + f * Z_cam with
-  // X_cam = [1,0,0], Y_cam = [0, cos t, -sin t], Z_cam = [0, sin t, cos t].
-  const double dx = xy.x;
-  const double dy = xy.y * cos_t_ + f * sin_t_;
-  const double dz = f * cos_t_ - xy.y * sin_t_;
-  if (dy <= kMinRayDown * f) return fail(Fault::kNearHorizon);
-  const double t = p_.mount.height_m / dy;
-  GroundPoint g{p_.mount.lateral_m + t * dx, p_.mount.forward_m + t * dz};
+  // Ray direction in the axle frame: x * X_cam + y * Y_cam + f * Z_cam.
+  const Eigen::Vector3d d = camera_to_axle_ * Eigen::Vector3d(xy.x, xy.y, f);
+  if (d.y() <= kMinRayDown * f) return fail(Fault::kNearHorizon);
+  const double t = p_.mount.height_m / d.y();
+  const Eigen::Vector3d hit = origin_m_ + t * d;
+  GroundPoint g{hit.x(), hit.z()};
   if (!(g.z_m >= kMinGroundZ_m)) return fail(Fault::kNearHorizon);
   return g;
 }
@@ -52,8 +54,9 @@ Result<GroundPoint> CameraModel::groundFromCentred(Vec2 xy) const noexcept {
 Result<Vec2> CameraModel::virtualFromGround(GroundPoint g) const noexcept {
   if (!dm::isFinite(g.x_m) || !dm::isFinite(g.z_m)) return fail(Fault::kBadArgument);
   if (!(g.z_m >= kMinGroundZ_m)) return fail(Fault::kNearHorizon);
-  const double f = p_.intrinsics.f_px;
-  return Vec2{f * g.x_m / g.z_m, f * p_.mount.height_m / g.z_m};
+  // Eq. 3: [x', y'] = f [X', H] / Z'.
+  const Eigen::Vector2d s = p_.intrinsics.f_px * Eigen::Vector2d(g.x_m, p_.mount.height_m) / g.z_m;
+  return Vec2{s.x(), s.y()};
 }
 
 Result<Vec2> CameraModel::virtualFromCentred(Vec2 xy) const noexcept {
@@ -64,18 +67,15 @@ Result<Vec2> CameraModel::virtualFromCentred(Vec2 xy) const noexcept {
 
 Result<Vec2> CameraModel::centredFromGround(GroundPoint g) const noexcept {
   if (!dm::isFinite(g.x_m) || !dm::isFinite(g.z_m)) return fail(Fault::kBadArgument);
-  const double rx = g.x_m - p_.mount.lateral_m;
-  const double ry = p_.mount.height_m;
-  const double rz = g.z_m - p_.mount.forward_m;
-  const double xc = rx;
-  const double yc = ry * cos_t_ - rz * sin_t_;
-  const double zc = ry * sin_t_ + rz * cos_t_;
-  if (!(zc > 1e-6)) return fail(Fault::kNearHorizon);
+  // The ground point seen from the optical centre, in the camera's axes.
+  const Eigen::Vector3d r = Eigen::Vector3d(g.x_m, p_.mount.height_m, g.z_m) - origin_m_;
+  const Eigen::Vector3d c = camera_to_axle_.transpose() * r;
+  if (!(c.z() > 1e-6)) return fail(Fault::kNearHorizon);
   const double f = p_.intrinsics.f_px;
-  return Vec2{f * xc / zc, f * yc / zc};
+  return Vec2{f * c.x() / c.z(), f * c.y() / c.z()};
 }
 
-double CameraModel::distance_m(GroundPoint p) noexcept { return dm::sqrt(p.x_m * p.x_m + p.z_m * p.z_m); }
+double CameraModel::distance_m(GroundPoint p) noexcept { return dm::sqrt(Eigen::Vector2d(p.x_m, p.z_m).squaredNorm()); }
 
 double CameraModel::bearingRight_rad(GroundPoint p) noexcept { return dm::atan2(p.x_m, p.z_m); }
 

@@ -19,10 +19,12 @@ Result<VelocityCommand> IbvsController::law(Vec2 s_v, Vec2 target_v) const noexc
     return fail(Fault::kBadArgument);
   // Horizon guard: y' >= min (this also rejects y' <= 0, at or above the horizon).
   if (!(s_v.y >= cfg_.min_virtual_y_px)) return fail(Fault::kNearHorizon);
-  const Mat2 ji = imageJacobianInverse(s_v, model_.f_px(), model_.H_m());
-  const Vec2 e{s_v.x - target_v.x, s_v.y - target_v.y};
-  const Vec2 q = ji * e;
-  VelocityCommand u{-cfg_.lambda_v * q.x, -cfg_.lambda_w * q.y};
+  // Eq. 7: u = -Lambda J^-1 e'.
+  const Eigen::Matrix2d ji = imageJacobianInverseMatrix(s_v, model_.f_px(), model_.H_m());
+  const Eigen::Vector2d e = toEigen(s_v) - toEigen(target_v);
+  const Eigen::Vector2d lambda(cfg_.lambda_v, cfg_.lambda_w);
+  const Eigen::Vector2d q = -(lambda.asDiagonal() * (ji * e));
+  VelocityCommand u{q.x(), q.y()};
   if (!u.isFinite()) return fail(Fault::kBadArgument);
   return u;
 }

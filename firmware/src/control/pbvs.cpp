@@ -1,5 +1,7 @@
 #include "footfollow/control/pbvs.hpp"
 
+#include <Eigen/Core>
+
 #include "footfollow/core/detmath.hpp"
 
 namespace ff::control {
@@ -20,7 +22,11 @@ Result<PbvsOutput> PbvsController::step(camera::Vec2 s_px) const noexcept {
   out.ground = *g;
   out.distance_m = camera::CameraModel::distance_m(*g);
   out.bearing_rad = camera::CameraModel::bearingRight_rad(*g);
-  out.u = VelocityCommand{cfg_.lambda_d * (out.distance_m - goal_m_), -cfg_.lambda_b * out.bearing_rad};
+  // [v, w] = diag(lambda_d, -lambda_b) [rho - rho*, beta].
+  const Eigen::Vector2d gain(cfg_.lambda_d, -cfg_.lambda_b);
+  const Eigen::Vector2d err(out.distance_m - goal_m_, out.bearing_rad);
+  const Eigen::Vector2d u = gain.asDiagonal() * err;
+  out.u = VelocityCommand{u.x(), u.y()};
   if (!out.u.isFinite()) return fail(Fault::kBadArgument);
   return out;
 }

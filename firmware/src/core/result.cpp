@@ -25,6 +25,7 @@ const char* faultName(Fault f) noexcept {
     case Fault::kProtocol: return "protocol";
     case Fault::kUnsupported: return "unsupported";
     case Fault::kTickJitter: return "tick_jitter";
+    case Fault::kInternal: return "internal_error";
   }
   return "unknown";
 }

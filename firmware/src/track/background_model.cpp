@@ -67,6 +67,179 @@ inline bool chromaMatches(int c, int cbg16, int y16, int yb16, int tol) noexcept
   const std::int64_t lim = static_cast<std::int64_t>(tol) * 16 * yb16;
   return lhs <= lim && lhs >= -lim;
 }
+
+// detect()'s stages, in order: mask the pixels, label the cells, measure the components, merge
+// the components near the largest. Each works on the model's storage, passed in.
+
+// The frozen model, per pixel (stride = width): mean luma * 16, threshold * 16, mean U, V * 16.
+struct ModelRows {
+  const std::uint16_t* mean;
+  const std::uint32_t* thr;
+  const std::uint16_t* mean_u;
+  const std::uint16_t* mean_v;
+};
+
+struct ShadowTest {
+  bool enabled;
+  int min_ratio_256, max_ratio_256;  // luma ratio bounds * 256
+  int chroma_tol;
+};
+
+// The acquisition cells: gw x gh cells of cap::kAcqCell_px; rows of cells from gy0 are searched.
+struct CellGrid {
+  int gw, gh, gy0;
+};
+
+// Per cell: label, foreground count; per label: parent (union-find), area, box.
+struct Components {
+  std::uint16_t* label;
+  std::uint16_t* parent;
+  std::uint8_t* cell_count;
+  std::uint32_t* area;
+  RectPx* box;
+};
+
+// Darker pixel whose luma ratio and ratio-scaled chroma match the background: a cast shadow.
+inline bool isShadow(const std::uint8_t* p, int x, PixelFormat f, int y16, int mean16, int mu16, int mv16,
+                     const ShadowTest& st) noexcept {
+  const int yb16 = mean16 - 16 * 16;  // background luma above black, * 16
+  const int yp16 = y16 - 16 * 16;     // pixel luma above black, * 16
+  if (!(yb16 > 0 && yp16 * 256 >= st.min_ratio_256 * yb16 && yp16 * 256 <= st.max_ratio_256 * yb16)) return false;
+  int u = 0, v = 0;
+  chromaAt(p, x, f, u, v);
+  return chromaMatches(u, mu16, yp16, yb16, st.chroma_tol) && chromaMatches(v, mv16, yp16, yb16, st.chroma_tol);
+}
+
+// Per-pixel mask over the whole frame (0 above y_start). Returns the pixels rejected as shadow.
+int maskForeground(const ImageView& frame, int y_start, const ModelRows& model, const ShadowTest& st,
+                   std::uint8_t* mask) noexcept {
+  const int width = frame.width_px;
+  for (int y = 0; y < y_start; ++y) {
+    std::uint8_t* m = mask + static_cast<std::ptrdiff_t>(y) * width;
+    for (int x = 0; x < width; ++x) m[x] = 0;
+  }
+  int shadow = 0;
+  for (int y = y_start; y < frame.height_px; ++y) {
+    const std::uint8_t* p = frame.row(y);
+    const std::ptrdiff_t row = static_cast<std::ptrdiff_t>(y) * width;
+    const std::uint16_t* mean = model.mean + row;
+    const std::uint32_t* thr = model.thr + row;
+    std::uint8_t* m = mask + row;
+    for (int x = 0; x < width; ++x) {
+      const int y16 = lumaAt(p, x, frame.format) * 16;
+      int d = y16 - static_cast<int>(mean[x]);
+      const bool darker = d < 0;
+      d = d < 0 ? -d : d;
+      bool fg = static_cast<std::uint32_t>(d) > thr[x];
+      if (fg && darker && st.enabled &&
+          isShadow(p, x, frame.format, y16, mean[x], model.mean_u[row + x], model.mean_v[row + x], st)) {
+        fg = false;
+        ++shadow;
+      }
+      m[x] = static_cast<std::uint8_t>(fg ? 1 : 0);
+    }
+  }
+  return shadow;
+}
+
+inline int findRoot(const std::uint16_t* parent, int l) noexcept {
+  while (parent[l] != l) l = parent[l];
+  return l;
+}
+
+// Cells: on when at least half the cell's pixels are foreground. First pass of a two-pass
+// union-find labelling (4-connected). Returns the next free label (1: no cell on).
+int labelCells(const std::uint8_t* mask, int width, const CellGrid& g, const Components& c) noexcept {
+  constexpr int kC = cap::kAcqCell_px;
+  int next = 1;
+  c.parent[0] = 0;
+  for (int gy = g.gy0; gy < g.gh; ++gy) {
+    for (int gx = 0; gx < g.gw; ++gx) {
+      int cnt = 0;
+      for (int yy = 0; yy < kC; ++yy) {
+        const std::uint8_t* m = mask + static_cast<std::ptrdiff_t>(gy * kC + yy) * width + gx * kC;
+        for (int xx = 0; xx < kC; ++xx) cnt += m[xx];
+      }
+      const int cell = gy * g.gw + gx;
+      if (cnt * 2 < kC * kC) {
+        c.label[cell] = 0;
+        continue;
+      }
+      const int up = gy > g.gy0 ? c.label[cell - g.gw] : 0;
+      const int left = gx > 0 ? c.label[cell - 1] : 0;
+      int l = 0;
+      if (up == 0 && left == 0) {
+        l = next++;
+        c.parent[l] = static_cast<std::uint16_t>(l);
+      } else if (up != 0 && left != 0) {
+        const int ru = findRoot(c.parent, up), rl = findRoot(c.parent, left);
+        l = ru < rl ? ru : rl;
+        c.parent[ru] = c.parent[rl] = static_cast<std::uint16_t>(l);
+      } else {
+        l = findRoot(c.parent, up != 0 ? up : left);
+      }
+      c.label[cell] = static_cast<std::uint16_t>(l);
+      c.cell_count[cell] = static_cast<std::uint8_t>(cnt);
+    }
+  }
+  return next;
+}
+
+// Second pass: flatten labels to roots, then accumulate area and box per root label.
+void measureComponents(const CellGrid& g, int next, int width, int height, const Components& c) noexcept {
+  constexpr int kC = cap::kAcqCell_px;
+  for (int l = 1; l < next; ++l) {
+    c.parent[l] = static_cast<std::uint16_t>(findRoot(c.parent, l));
+    c.area[l] = 0;
+    c.box[l] = RectPx{width, height, 0, 0};
+  }
+  for (int gy = g.gy0; gy < g.gh; ++gy)
+    for (int gx = 0; gx < g.gw; ++gx) {
+      const int cell = gy * g.gw + gx;
+      if (c.label[cell] == 0) continue;
+      const int l = c.parent[c.label[cell]];
+      c.area[l] += c.cell_count[cell];
+      RectPx& b = c.box[l];
+      const int x0 = gx * kC, y0 = gy * kC;
+      if (x0 < b.x0) b.x0 = x0;
+      if (y0 < b.y0) b.y0 = y0;
+      if (x0 + kC > b.x1) b.x1 = x0 + kC;
+      if (y0 + kC > b.y1) b.y1 = y0 + kC;
+    }
+}
+
+// The two legs/feet are usually separate components: merge into the largest every component of
+// at least min_fraction of its area whose box lies within gap_px of the merged box. Returns the
+// merged box; area_out gets its area.
+RectPx mergeNearLargest(const Components& c, int next, float min_fraction, int gap_px, std::uint32_t& area_out) noexcept {
+  std::uint32_t best_area = 0;
+  int best = 0;
+  for (int l = 1; l < next; ++l)
+    if (c.parent[l] == l && c.area[l] > best_area) {
+      best_area = c.area[l];
+      best = l;
+    }
+  RectPx merged = c.box[best];
+  std::uint32_t merged_area = best_area;
+  const auto min_area = static_cast<double>(min_fraction) * static_cast<double>(best_area);
+  const int g = gap_px;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int l = 1; l < next; ++l) {
+      if (l == best || c.parent[l] != l || static_cast<double>(c.area[l]) < min_area) continue;
+      const RectPx& b = c.box[l];
+      const bool near = b.x0 < merged.x1 + g && b.x1 + g > merged.x0 && b.y0 < merged.y1 + g && b.y1 + g > merged.y0;
+      if (!near) continue;
+      merged = {b.x0 < merged.x0 ? b.x0 : merged.x0, b.y0 < merged.y0 ? b.y0 : merged.y0,
+                b.x1 > merged.x1 ? b.x1 : merged.x1, b.y1 > merged.y1 ? b.y1 : merged.y1};
+      merged_area += c.area[l];
+      c.parent[l] = static_cast<std::uint16_t>(best);  // no longer a root: merged
+      changed = true;
+    }
+  }
+  area_out = merged_area;
+  return merged;
+}
 }  // namespace
 
 Status BackgroundModel::configure(const BackgroundConfig& cfg) noexcept {
@@ -161,149 +334,34 @@ Result<ForegroundRegion> BackgroundModel::detect(const ImageView& frame) noexcep
   }
   if (frame.width_px != width_ || frame.height_px != height_) return fail(Fault::kBadFrame);
   constexpr int kC = cap::kAcqCell_px;
-  const int gw = width_ / kC, gh = height_ / kC;
-  int y_start = static_cast<int>(cfg_.lower_start_fraction * static_cast<float>(height_));
-  y_start = (y_start / kC) * kC;
-  const int gy0 = y_start / kC;
-  int shadow = 0;
-  // Per-pixel mask over the whole frame (0 above y_start).
-  for (int y = 0; y < y_start; ++y) {
-    std::uint8_t* m = mask_.data() + static_cast<std::ptrdiff_t>(y) * width_;
-    for (int x = 0; x < width_; ++x) m[x] = 0;
-  }
-  for (int y = y_start; y < height_; ++y) {
-    const std::uint8_t* p = frame.row(y);
-    const std::uint16_t* mean = sum_.data() + static_cast<std::ptrdiff_t>(y) * width_;
-    const std::uint32_t* thr = sumsq_.data() + static_cast<std::ptrdiff_t>(y) * width_;
-    const std::uint16_t* mu = sum_u_.data() + static_cast<std::ptrdiff_t>(y) * width_;
-    const std::uint16_t* mv = sum_v_.data() + static_cast<std::ptrdiff_t>(y) * width_;
-    std::uint8_t* m = mask_.data() + static_cast<std::ptrdiff_t>(y) * width_;
-    for (int x = 0; x < width_; ++x) {
-      const int y16 = lumaAt(p, x, frame.format) * 16;
-      int d = y16 - static_cast<int>(mean[x]);
-      const bool darker = d < 0;
-      d = d < 0 ? -d : d;
-      bool fg = static_cast<std::uint32_t>(d) > thr[x];
-      if (fg && darker && cfg_.shadow_reject) {
-        // Shadow test: luma ratio in [min, max] and chroma = background chroma * ratio.
-        const int yb16 = static_cast<int>(mean[x]) - 16 * 16;  // background luma above black, * 16
-        const int yp16 = y16 - 16 * 16;                        // pixel luma above black, * 16
-        if (yb16 > 0 && yp16 * 256 >= min_ratio_256_ * yb16 && yp16 * 256 <= max_ratio_256_ * yb16) {
-          int u = 0, v = 0;
-          chromaAt(p, x, frame.format, u, v);
-          if (chromaMatches(u, mu[x], yp16, yb16, cfg_.shadow_chroma_tol) &&
-              chromaMatches(v, mv[x], yp16, yb16, cfg_.shadow_chroma_tol)) {
-            fg = false;
-            ++shadow;
-          }
-        }
-      }
-      m[x] = static_cast<std::uint8_t>(fg ? 1 : 0);
-    }
-  }
-  shadow_px_ = shadow;
+  const CellGrid grid{width_ / kC, height_ / kC, (static_cast<int>(cfg_.lower_start_fraction * static_cast<float>(height_)) / kC)};
+  const int y_start = grid.gy0 * kC;
+  const ModelRows model{sum_.data(), sumsq_.data(), sum_u_.data(), sum_v_.data()};
+  const ShadowTest shadow_test{cfg_.shadow_reject, min_ratio_256_, max_ratio_256_, cfg_.shadow_chroma_tol};
+  shadow_px_ = maskForeground(frame, y_start, model, shadow_test, mask_.data());
   // A "shadow" over most of the searched area is the light changing, not a cast shadow: report it
   // as too large (the caller resets the background), as a luma-only model would.
   const double searched_px = static_cast<double>(width_) * static_cast<double>(height_ - y_start);
-  if (static_cast<double>(shadow) > static_cast<double>(cfg_.max_area_fraction) * searched_px) {
+  const double max_area_px = static_cast<double>(cfg_.max_area_fraction) * searched_px;
+  if (static_cast<double>(shadow_px_) > max_area_px) {
     out.status = AcquireStatus::kTooLarge;
     out.box = RectPx{0, y_start, width_, height_};
-    out.area_px = shadow;
+    out.area_px = shadow_px_;
     return out;
   }
-  // Cells: on when at least half the cell's pixels are foreground. Two-pass union-find labelling.
-  int next = 1;
-  parent_[0] = 0;
-  for (int gy = gy0; gy < gh; ++gy) {
-    for (int gx = 0; gx < gw; ++gx) {
-      int cnt = 0;
-      for (int yy = 0; yy < kC; ++yy) {
-        const std::uint8_t* m = mask_.data() + static_cast<std::ptrdiff_t>(gy * kC + yy) * width_ + gx * kC;
-        for (int xx = 0; xx < kC; ++xx) cnt += m[xx];
-      }
-      const int c = gy * gw + gx;
-      if (cnt * 2 < kC * kC) {
-        label_[c] = 0;
-        continue;
-      }
-      const int up = gy > gy0 ? label_[c - gw] : 0;
-      const int left = gx > 0 ? label_[c - 1] : 0;
-      auto find = [this](int l) {
-        while (parent_[l] != l) l = parent_[l];
-        return l;
-      };
-      int l = 0;
-      if (up == 0 && left == 0) {
-        l = next++;
-        parent_[l] = static_cast<std::uint16_t>(l);
-      } else if (up != 0 && left != 0) {
-        const int ru = find(up), rl = find(left);
-        l = ru < rl ? ru : rl;
-        parent_[ru] = parent_[rl] = static_cast<std::uint16_t>(l);
-      } else {
-        l = find(up != 0 ? up : left);
-      }
-      label_[c] = static_cast<std::uint16_t>(l);
-      cell_count_[c] = static_cast<std::uint8_t>(cnt);
-    }
-  }
+  const Components comps{label_.data(), parent_.data(), cell_count_.data(), area_.data(), box_.data()};
+  const int next = labelCells(mask_.data(), width_, grid, comps);
   if (next == 1) {
     out.status = AcquireStatus::kNoForeground;
     return out;
   }
-  // Flatten labels to roots, then accumulate area and box per root label.
-  for (int l = 1; l < next; ++l) {
-    int r = l;
-    while (parent_[r] != r) r = parent_[r];
-    parent_[l] = static_cast<std::uint16_t>(r);
-    area_[l] = 0;
-    box_[l] = RectPx{width_, height_, 0, 0};
-  }
-  for (int gy = gy0; gy < gh; ++gy)
-    for (int gx = 0; gx < gw; ++gx) {
-      const int c = gy * gw + gx;
-      if (label_[c] == 0) continue;
-      const int l = parent_[label_[c]];
-      area_[l] += cell_count_[c];
-      RectPx& b = box_[l];
-      const int x0 = gx * kC, y0 = gy * kC;
-      if (x0 < b.x0) b.x0 = x0;
-      if (y0 < b.y0) b.y0 = y0;
-      if (x0 + kC > b.x1) b.x1 = x0 + kC;
-      if (y0 + kC > b.y1) b.y1 = y0 + kC;
-    }
-  std::uint32_t best_area = 0;
-  int best = 0;
-  for (int l = 1; l < next; ++l)
-    if (parent_[l] == l && area_[l] > best_area) {
-      best_area = area_[l];
-      best = l;
-    }
-  // The two legs/feet are usually separate components: merge into the largest every component of
-  // at least merge_min_fraction of its area whose box lies within merge_gap_px of the merged box.
-  RectPx merged = box_[best];
-  std::uint32_t merged_area = best_area;
-  const auto min_area = static_cast<double>(cfg_.merge_min_fraction) * static_cast<double>(best_area);
-  const int g = cfg_.merge_gap_px;
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (int l = 1; l < next; ++l) {
-      if (l == best || parent_[l] != l || static_cast<double>(area_[l]) < min_area) continue;
-      const RectPx& b = box_[l];
-      const bool near = b.x0 < merged.x1 + g && b.x1 + g > merged.x0 && b.y0 < merged.y1 + g && b.y1 + g > merged.y0;
-      if (!near) continue;
-      merged = {b.x0 < merged.x0 ? b.x0 : merged.x0, b.y0 < merged.y0 ? b.y0 : merged.y0,
-                b.x1 > merged.x1 ? b.x1 : merged.x1, b.y1 > merged.y1 ? b.y1 : merged.y1};
-      merged_area += area_[l];
-      parent_[l] = static_cast<std::uint16_t>(best);  // no longer a root: merged
-      changed = true;
-    }
-  }
-  out.box = merged;
-  out.area_px = static_cast<int>(merged_area);
+  measureComponents(grid, next, width_, height_, comps);
+  std::uint32_t area = 0;
+  out.box = mergeNearLargest(comps, next, cfg_.merge_min_fraction, cfg_.merge_gap_px, area);
+  out.area_px = static_cast<int>(area);
   if (out.area_px < cfg_.min_area_px) {
     out.status = AcquireStatus::kTooSmall;
-  } else if (static_cast<double>(out.area_px) > static_cast<double>(cfg_.max_area_fraction) * searched_px) {
+  } else if (static_cast<double>(out.area_px) > max_area_px) {
     out.status = AcquireStatus::kTooLarge;
   } else {
     out.status = AcquireStatus::kFound;

@@ -123,7 +123,22 @@ void RadiometricSensor::reset() noexcept {
   rng_.reseed(c_.seed, 0x5EED0F5E05E0ULL);
   exposure_s_ = c_.exposure_ms * 1e-3;
   gain_ = c_.gain;
+  autoExposure_ = c_.autoExposure;
   wb_ = c_.wbGains;
+}
+
+void RadiometricSensor::setManualExposure(double exposure_ms, double gain) noexcept {
+  autoExposure_ = false;
+  if (dm::isFinite(exposure_ms)) {
+    const double maxRows = static_cast<double>(static_cast<long long>(c_.maxExposure_ms * 1e-3 / rowTime_s_));
+    const double minRows0 = dm::roundNearest(c_.minExposure_ms * 1e-3 / rowTime_s_);
+    const double minRows = minRows0 < 1.0 ? 1.0 : minRows0;
+    const double e_ms = exposure_ms < 0.0 ? 0.0 : (exposure_ms > c_.maxExposure_ms ? c_.maxExposure_ms : exposure_ms);
+    double rows = dm::roundNearest(e_ms * 1e-3 / rowTime_s_);
+    rows = rows > maxRows ? maxRows : (rows < minRows ? minRows : rows);
+    exposure_s_ = rows * rowTime_s_;
+  }
+  if (dm::isFinite(gain)) gain_ = gain < 1.0 ? 1.0 : (gain > c_.maxGain ? c_.maxGain : gain);
 }
 
 FrameExposure RadiometricSensor::beginFrame(const std::array<double, 3>& photons) noexcept {
@@ -370,7 +385,7 @@ void RadiometricSensor::updateControls(const std::array<double, 3>& mean) noexce
     }
     wb_[1] = 1.0;
   }
-  if (!c_.autoExposure) return;
+  if (!autoExposure_) return;
   const double m = cur_.meanSignal;
   double ratio = m > 1e-5 ? c_.aeTarget / m : 16.0;
   ratio = ratio < 1.0 / 16.0 ? 1.0 / 16.0 : (ratio > 16.0 ? 16.0 : ratio);

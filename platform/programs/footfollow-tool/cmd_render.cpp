@@ -110,9 +110,9 @@ int run(int argc, char** argv) {
   if (!world) { std::fprintf(stderr, "render: %s\n", why ? why : "bad world config"); return 2; }
   RenderConfig rc;
   const double scale = width / 640.0;
-  rc.camera.intrinsics.f_px *= scale;
-  rc.camera.intrinsics.cx_px = (rc.camera.intrinsics.cx_px + 0.5) * scale - 0.5;
-  rc.camera.intrinsics.cy_px = (rc.camera.intrinsics.cy_px + 0.5) * scale - 0.5;
+  rc.camera.f_px *= scale;
+  rc.camera.cx_px = (rc.camera.cx_px + 0.5) * scale - 0.5;
+  rc.camera.cy_px = (rc.camera.cy_px + 0.5) * scale - 0.5;
   rc.sensor.width_px = width;
   rc.sensor.height_px = width * 3 / 4;
   rc.sensor.seed = seed;

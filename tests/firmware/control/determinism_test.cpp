@@ -37,7 +37,8 @@ TEST(Determinism, ControlChainIsBitIdenticalAcrossArchitectures) {
   const CameraModel m = *CameraModel::create(p);
   const IbvsController ibvs = *IbvsController::create(m, IbvsConfig{});
   const PbvsController pbvs = *PbvsController::create(m, PbvsConfig{});
-  Limiter lim = *Limiter::create(LimitsConfig{});
+  LimitsConfig pinned; pinned.v_max_mps = 0.9; pinned.brake_decel_mps2 = 0.3;
+  Limiter lim = *Limiter::create(pinned);
   Fnv h;
   int ok = 0;
   for (int i = 0; i < 2000; ++i) {

@@ -203,7 +203,8 @@ TEST(IbvsClosedLoop, ConvergesFromVariedInitialOffsets) {
       // Lateral offset as a fraction of what the camera sees at that distance.
       const double half_width_m = (z0 - 0.2) * 320.0 / 500.0 * 0.8;
       const double x0 = xf * half_width_m;
-      Limiter lim = *Limiter::create(LimitsConfig{});
+      LimitsConfig pinned; pinned.v_max_mps = 0.9; pinned.brake_decel_mps2 = 0.3;
+      Limiter lim = *Limiter::create(pinned);
       fftest::SimConfig sc;
       sc.duration_s = 40.0;
       // World: robot at the origin facing +x; the feet at (z0 ahead, x0 to the right).

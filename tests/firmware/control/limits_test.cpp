@@ -13,7 +13,8 @@ constexpr double kDt = 1.0 / 30.0;
 const double kNan = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
-Limiter make(LimitsConfig c = {}) { return *Limiter::create(c); }
+LimitsConfig pinned() { LimitsConfig c; c.v_max_mps = 0.9; c.brake_decel_mps2 = 0.3; return c; }
+Limiter make(LimitsConfig c = pinned()) { return *Limiter::create(c); }
 
 TEST(Limits, RejectsBadConfig) {
   LimitsConfig c;

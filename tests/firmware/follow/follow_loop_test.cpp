@@ -19,7 +19,8 @@ constexpr std::int64_t kTick = 33'333'333;
 constexpr double kDt = kTick * 1e-9;
 
 struct Rig {
-  FollowLoop loop = *FollowLoop::create(FollowLoopConfig{});
+  static FollowLoopConfig pinned() { FollowLoopConfig c; c.limits.v_max_mps = 0.9; c.limits.brake_decel_mps2 = 0.3; return c; }
+  FollowLoop loop = *FollowLoop::create(pinned());
   std::int64_t t = 0;
   LoopInputs in{};
   Rig() {

@@ -1,4 +1,5 @@
-// Camera contract: the same checks for SimCamera (host) and V4l2Camera (vivid inside the
+// Camera contract: the same checks for SimCamera (host), WorldCamera (the rendered world on a
+// SimClock in auto-advance mode, a fixed robot pose) and V4l2Camera (vivid inside the
 // kernel-in-the-loop run; enabled when FF_TEST_V4L2_DEVICE names the device, else skipped).
 #include <gtest/gtest.h>
 
@@ -7,8 +8,11 @@
 #include <memory>
 #include <string>
 
+#include "footfollow/hal/linux/linux_clock.hpp"
 #include "footfollow/hal/linux/v4l2_camera.hpp"
 #include "footfollow/hal/sim/sim_camera.hpp"
+#include "footfollow/hal/sim/sim_clock.hpp"
+#include "footfollow/hal/sim/world_camera.hpp"
 
 namespace ff::hal {
 namespace {
@@ -36,10 +40,35 @@ const char* v4l2Device() {
   return d != nullptr && *d != '\0' ? d : nullptr;
 }
 
+// The default world seen from a fixed pose behind the start of the walk, 320 x 240.
+struct WorldUnderTest final : world::PoseSource {
+  static world::World makeWorld() {
+    auto w = world::World::create(world::defaultWorldConfig());
+    EXPECT_TRUE(w.has_value());
+    return *w;
+  }
+  static world::RenderConfig renderConfig() {
+    world::RenderConfig rc;
+    rc.sensor.width_px = 320;
+    rc.sensor.height_px = 240;
+    rc.camera.f_px = 250.0;
+    rc.camera.cx_px = 159.5;
+    rc.camera.cy_px = 119.5;
+    rc.labels = false;
+    return rc;
+  }
+  world::Pose2 robotPose(std::int64_t) const override { return world::Pose2{-1.2, 0.0, 0.0}; }
+  world::World world = makeWorld();
+  std::unique_ptr<world::WorldRenderer> renderer = std::move(*world::WorldRenderer::create(world, renderConfig()));
+  SimClock clock{SimClock::Mode::kAutoAdvance, 1000000000};
+};
+
 struct CameraUnderTest {
   BarsSource source;
+  std::unique_ptr<WorldUnderTest> world;  // before camera: outlives it
   std::unique_ptr<Camera> camera;
   int width_px = 0, height_px = 0;
+  int buffers = 4;  // frames the caller may hold at once
 };
 
 class CameraContract : public ::testing::TestWithParam<std::string> {
@@ -55,7 +84,14 @@ class CameraContract : public ::testing::TestWithParam<std::string> {
       c.buffers = 4;
       cut_.width_px = c.width_px;
       cut_.height_px = c.height_px;
-      cut_.camera = std::make_unique<V4l2Camera>(c);
+      cut_.camera = std::make_unique<V4l2Camera>(c, clock_);
+    } else if (GetParam() == "world") {
+      cut_.world = std::make_unique<WorldUnderTest>();
+      cut_.width_px = 320;
+      cut_.height_px = 240;
+      cut_.buffers = 1;
+      cut_.camera = std::make_unique<sim::WorldCamera>(*cut_.world->renderer, *cut_.world, cut_.world->clock,
+                                                       sim::WorldCameraConfig{});
     } else {
       sim::SimCameraConfig c;
       c.width_px = 320;
@@ -70,6 +106,7 @@ class CameraContract : public ::testing::TestWithParam<std::string> {
     if (cut_.camera) cut_.camera->close();
   }
   Camera& cam() { return *cut_.camera; }
+  LinuxClock clock_;  // before cut_: outlives the camera
   CameraUnderTest cut_;
 };
 
@@ -110,17 +147,19 @@ TEST_P(CameraContract, BuffersAreRecycledAndHoldingAllTimesOut) {
   ASSERT_TRUE(cam().open());
   ASSERT_TRUE(cam().start());
   Frame held[4];
-  for (auto& h : held) {
+  const int n = cut_.buffers;
+  ASSERT_LE(n, 4);
+  for (int i = 0; i < n; ++i) {
     auto f = cam().acquire(1000);
     ASSERT_TRUE(f) << faultName(f.error());
-    h = *f;
+    held[i] = *f;
   }
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) EXPECT_NE(held[i].buffer_index, held[j].buffer_index);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) EXPECT_NE(held[i].buffer_index, held[j].buffer_index);
   auto none = cam().acquire(50);  // every buffer held: a timeout, not a device fault
   ASSERT_FALSE(none);
   EXPECT_EQ(none.error(), Fault::kTimeout);
-  for (auto& h : held) cam().release(h);
+  for (int i = 0; i < n; ++i) cam().release(held[i]);
   for (int i = 0; i < 8; ++i) {
     auto f = cam().acquire(1000);
     ASSERT_TRUE(f) << faultName(f.error());
@@ -172,7 +211,7 @@ TEST_P(CameraContract, ExposureIsReadableAndSettableOrCleanlyUnsupported) {
   EXPECT_EQ(cam().setExposure(bad).error(), Fault::kBadArgument);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, CameraContract, ::testing::Values("sim", "v4l2"),
+INSTANTIATE_TEST_SUITE_P(Backends, CameraContract, ::testing::Values("sim", "world", "v4l2"),
                          [](const auto& param_info) { return param_info.param; });
 
 // SimCamera-only behaviour: sim timestamps, dropped frames, unplug.
@@ -213,10 +252,11 @@ TEST(SimCamera, BadConfigIsRejected) {
 TEST(V4l2Camera, MissingDeviceIsAnIoError) {
   V4l2CameraConfig c;
   c.device = "/dev/no-such-video-device";
-  V4l2Camera cam(c);
+  LinuxClock clock;
+  V4l2Camera cam(c, clock);
   EXPECT_EQ(cam.open().error(), Fault::kIo);
   c.buffers = 2;  // fewer than the 4 the contract needs
-  V4l2Camera cam2(c);
+  V4l2Camera cam2(c, clock);
   EXPECT_EQ(cam2.open().error(), Fault::kBadArgument);
 }
 

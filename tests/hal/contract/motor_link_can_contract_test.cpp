@@ -1,7 +1,9 @@
-// MotorLink contract for the CiA 402 CAN link (Cia402Link) against the CiA 402 drive fake.
-// Transports: a socketpair(AF_UNIX, SOCK_SEQPACKET) carrying struct can_frame (always), and a
-// SocketCAN raw socket on vcan with the fake on its own socket (only when FF_TEST_VCAN names
-// the interface, e.g. inside the kernel-in-the-loop qemu run).
+// The CiA 402 CAN link (Cia402Link) against the CiA 402 drive fake: the shared MotorLink
+// contract (motor_link_contract_test.cpp) instantiated for it, and its backend-specific checks
+// (Cia402LinkBackend). Transports: a socketpair(AF_UNIX, SOCK_SEQPACKET) carrying struct
+// can_frame (always), and a SocketCAN raw socket on vcan with the fake on its own socket (only
+// when FF_TEST_VCAN names the interface, e.g. inside the kernel-in-the-loop qemu run).
+// Real time (LinuxClock, the fake on its own thread): the margins are generous.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -17,11 +19,13 @@
 #include "footfollow/hal/linux/linux_clock.hpp"
 #include "footfollow/hal/linux/socketcan_transport.hpp"
 #include "footfollow/hal/sim/cia402_drive_fake.hpp"
+#include "motor_link_contract.hpp"
 
 namespace ff::hal {
 namespace {
 
 using cia402::DriveState;
+using test::MotorLinkContract;
 
 const char* vcanName() {
   const char* v = std::getenv("FF_TEST_VCAN");
@@ -41,7 +45,7 @@ struct Rig {
   Cia402LinkConfig cfg;
 };
 
-class MotorLinkCanContract : public ::testing::TestWithParam<std::string> {
+class Cia402LinkBackend : public ::testing::TestWithParam<std::string> {
  protected:
   void SetUp() override {
     if (GetParam() == "vcan") {
@@ -84,7 +88,7 @@ class MotorLinkCanContract : public ::testing::TestWithParam<std::string> {
   Rig rig_;
 };
 
-TEST_P(MotorLinkCanContract, OpenStartsBothDrivesInProfileVelocityMode) {
+TEST_P(Cia402LinkBackend, OpenStartsBothDrivesInProfileVelocityMode) {
   rig_.fake->start();
   ASSERT_TRUE(rig_.link->open());
   for (int i = 0; i < 2; ++i) {
@@ -96,7 +100,7 @@ TEST_P(MotorLinkCanContract, OpenStartsBothDrivesInProfileVelocityMode) {
   EXPECT_GT(rig_.link->right().tpdo1_count, 0u);
 }
 
-TEST_P(MotorLinkCanContract, EnableReachesOperationEnabled) {
+TEST_P(Cia402LinkBackend, EnableReachesOperationEnabled) {
   startFakeAndOpen();
   EXPECT_EQ(rig_.fake->status(0).state, DriveState::kOperationEnabled);
   EXPECT_EQ(rig_.fake->status(1).state, DriveState::kOperationEnabled);
@@ -108,7 +112,7 @@ TEST_P(MotorLinkCanContract, EnableReachesOperationEnabled) {
   EXPECT_EQ(rig_.fake->status(0).state, DriveState::kSwitchOnDisabled);
 }
 
-TEST_P(MotorLinkCanContract, ForwardCommandReachesTheWheelsAndComesBackMeasured) {
+TEST_P(Cia402LinkBackend, ForwardCommandReachesTheWheelsAndComesBackMeasured) {
   startFakeAndOpen();
   drive({0.5f, 0.0f}, 200);
   const auto l = rig_.fake->status(0), r = rig_.fake->status(1);
@@ -122,7 +126,7 @@ TEST_P(MotorLinkCanContract, ForwardCommandReachesTheWheelsAndComesBackMeasured)
   EXPECT_GT(st->t_rx_ns, 0);
 }
 
-TEST_P(MotorLinkCanContract, TurnCommandGivesOppositeWheelSpeeds) {
+TEST_P(Cia402LinkBackend, TurnCommandGivesOppositeWheelSpeeds) {
   startFakeAndOpen();
   drive({0.0f, 1.0f}, 200);
   auto st = rig_.link->poll();
@@ -134,7 +138,7 @@ TEST_P(MotorLinkCanContract, TurnCommandGivesOppositeWheelSpeeds) {
   EXPECT_LT(rig_.fake->status(1).target_cps, 0);
 }
 
-TEST_P(MotorLinkCanContract, OdometryIntegratesPositionActual) {
+TEST_P(Cia402LinkBackend, OdometryIntegratesPositionActual) {
   startFakeAndOpen();
   auto before = rig_.link->poll();
   ASSERT_TRUE(before);
@@ -152,78 +156,7 @@ TEST_P(MotorLinkCanContract, OdometryIntegratesPositionActual) {
   EXPECT_NEAR(after->theta_rad - before->theta_rad, 0.0, 0.01);
 }
 
-TEST_P(MotorLinkCanContract, NanIsRefusedAndZeroesTheSetpoint) {
-  startFakeAndOpen();
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  drive({0.3f, 0.0f}, 60);
-  EXPECT_NE(rig_.fake->status(0).target_cps, 0);
-  EXPECT_EQ(rig_.link->send({nan, 0.0f}).error(), Fault::kBadArgument);
-  EXPECT_EQ(rig_.link->send({0.1f, std::numeric_limits<float>::infinity()}).error(), Fault::kBadArgument);
-  std::this_thread::sleep_for(std::chrono::milliseconds(30));
-  EXPECT_EQ(rig_.fake->status(0).target_cps, 0);
-  EXPECT_EQ(rig_.fake->status(1).target_cps, 0);
-}
-
-// The checks of the shared MotorLink contract (tests/hal/contract/motor_link_contract_test.cpp),
-// for the CAN link.
-TEST_P(MotorLinkCanContract, EverythingFailsBeforeOpen) {
-  EXPECT_EQ(rig_.link->send({0.1f, 0.0f}).error(), Fault::kLinkLost);
-  EXPECT_EQ(rig_.link->enableMotors(true).error(), Fault::kLinkLost);
-  EXPECT_EQ(rig_.link->poll().error(), Fault::kLinkLost);
-  rig_.link->stopNow();  // harmless
-}
-
-TEST_P(MotorLinkCanContract, OpenStartsWithMotorsDisabledAndReportsStatusWhilePolling) {
-  rig_.fake->start();
-  ASSERT_TRUE(rig_.link->open());
-  const std::uint32_t p0 = rig_.link->poll()->packets;
-  MotorState s{};
-  for (int t = 0; t < 300; t += 10) {  // poll only: the link's SYNC producer keeps TPDOs coming
-    if (auto r = rig_.link->poll()) s = *r;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  EXPECT_GT(s.packets, p0 + 5);
-  EXPECT_FALSE(s.motors_enabled);
-  EXPECT_NE(rig_.fake->status(0).state, DriveState::kOperationEnabled);
-  EXPECT_NEAR(s.battery_V, 12.6f, 1e-3f);  // DC link voltage 0x6079 from TPDO2
-}
-
-TEST_P(MotorLinkCanContract, SetpointsWithMotorsDisabledDoNotMove) {
-  rig_.fake->start();
-  ASSERT_TRUE(rig_.link->open());
-  for (int t = 0; t < 200; t += 20) {
-    EXPECT_TRUE(rig_.link->send({0.2f, 0.0f}));
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  EXPECT_EQ(rig_.fake->status(0).velocity_cps, 0);
-  EXPECT_EQ(rig_.fake->status(1).velocity_cps, 0);
-}
-
-TEST_P(MotorLinkCanContract, PositiveYawRateTurnsCounterClockwise) {
-  startFakeAndOpen();
-  drive({0.0f, 0.4f}, 600);
-  auto s = rig_.link->poll();
-  ASSERT_TRUE(s);
-  EXPECT_GT(s->theta_rad, 0.15);
-  EXPECT_GT(s->w_radps, 0.3f);
-}
-
-TEST_P(MotorLinkCanContract, CloseThenEverythingFailsAndReopenWorks) {
-  startFakeAndOpen();
-  drive({0.1f, 0.0f}, 100);
-  rig_.link->close();
-  EXPECT_FALSE(rig_.link->send({0.1f, 0.0f}));
-  EXPECT_FALSE(rig_.link->poll());
-  std::this_thread::sleep_for(std::chrono::milliseconds(30));
-  EXPECT_NE(rig_.fake->status(0).state, DriveState::kOperationEnabled);
-  EXPECT_EQ(rig_.fake->status(0).velocity_cps, 0);
-  ASSERT_TRUE(rig_.link->open());
-  auto s = rig_.link->poll();
-  ASSERT_TRUE(s);
-  EXPECT_FALSE(s->motors_enabled);
-}
-
-TEST_P(MotorLinkCanContract, StopNowQuickStopsBothDrives) {
+TEST_P(Cia402LinkBackend, StopNowQuickStopsBothDrives) {
   startFakeAndOpen();
   drive({0.5f, 0.0f}, 100);
   rig_.link->stopNow();
@@ -237,7 +170,7 @@ TEST_P(MotorLinkCanContract, StopNowQuickStopsBothDrives) {
   }
 }
 
-TEST_P(MotorLinkCanContract, LostHeartbeatStopsTheOtherDriveAndReportsLinkLost) {
+TEST_P(Cia402LinkBackend, LostHeartbeatStopsTheOtherDriveAndReportsLinkLost) {
   startFakeAndOpen();
   drive({0.5f, 0.0f}, 100);
   rig_.fake->setSilent(1, true);  // right drive's cable cut
@@ -261,7 +194,7 @@ TEST_P(MotorLinkCanContract, LostHeartbeatStopsTheOtherDriveAndReportsLinkLost) 
   EXPECT_TRUE(rig_.link->poll());
 }
 
-TEST_P(MotorLinkCanContract, DriveFaultQuickStopsAndResetsOnEnable) {
+TEST_P(Cia402LinkBackend, DriveFaultQuickStopsAndResetsOnEnable) {
   startFakeAndOpen();
   drive({0.5f, 0.0f}, 100);
   rig_.fake->injectFault(0, 0x2310);  // continuous over-current
@@ -282,7 +215,7 @@ TEST_P(MotorLinkCanContract, DriveFaultQuickStopsAndResetsOnEnable) {
   EXPECT_TRUE(rig_.link->poll());
 }
 
-TEST_P(MotorLinkCanContract, OpenTimesOutWithoutDrives) {
+TEST_P(Cia402LinkBackend, OpenTimesOutWithoutDrives) {
   const auto t0 = std::chrono::steady_clock::now();
   auto s = rig_.link->open();  // fake never started
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -293,7 +226,7 @@ TEST_P(MotorLinkCanContract, OpenTimesOutWithoutDrives) {
   EXPECT_FALSE(rig_.link->poll());
 }
 
-TEST_P(MotorLinkCanContract, BadConfigIsRejected) {
+TEST_P(Cia402LinkBackend, BadConfigIsRejected) {
   Cia402LinkConfig bad;
   bad.left_node = 3;
   bad.right_node = 3;
@@ -304,7 +237,75 @@ TEST_P(MotorLinkCanContract, BadConfigIsRejected) {
   EXPECT_EQ(l2.open().error(), Fault::kBadArgument);
 }
 
-INSTANTIATE_TEST_SUITE_P(Transports, MotorLinkCanContract, ::testing::Values("socketpair", "vcan"),
+// The shared contract's rig: the fake on its own thread, the link on the test's.
+class CanRig final : public test::MotorLinkRig {
+ public:
+  static std::unique_ptr<test::MotorLinkRig> make(bool vcan) {
+    std::unique_ptr<CanRig> r(new CanRig);
+    if (vcan) {
+      if (vcanName() == nullptr) return nullptr;
+      auto m = FdCanTransport::openRaw(vcanName(), kMasterFilters);
+      auto d = FdCanTransport::openRaw(vcanName(), {});
+      if (!m || !d) return nullptr;
+      r->master_bus_ = std::move(*m);
+      r->drive_bus_ = std::move(*d);
+    } else {
+      auto p = FdCanTransport::socketPair();
+      if (!p) return nullptr;
+      r->master_bus_ = std::move(p->master);
+      r->drive_bus_ = std::move(p->device);
+    }
+    sim::Cia402DriveFakeConfig fc;
+    fc.accel_cps2 = 1.0e6;  // 0.2 m/s in ~0.1 s: the base ramps like a real one
+    r->fake_ = std::make_unique<sim::Cia402DriveFake>(r->drive_bus_, r->clock_, fc);
+    r->link_ = std::make_unique<Cia402Link>(r->master_bus_, r->clock_, Cia402LinkConfig{});
+    r->fake_->start();
+    return r;
+  }
+  ~CanRig() override {
+    if (link_) link_->close();
+    if (fake_) fake_->stop();
+  }
+  MotorLink& link() override { return *link_; }
+  void advance(int ms) override { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
+  double trueV() override { return twist(fake_->status(0).velocity_cps, fake_->status(1).velocity_cps).v_mps; }
+  // A drive out of Operation Enabled holds no setpoint: re-enabling makes the link send a new one.
+  double trueSetV() override {
+    return trueEnabled() ? twist(fake_->status(0).target_cps, fake_->status(1).target_cps).v_mps : 0.0;
+  }
+  double trueTheta() override { return (wheelM(1) - wheelM(0)) / geometry_.track_width_m; }
+  double trueX() override { return 0.5 * (wheelM(0) + wheelM(1)); }  // straight runs only
+  bool trueEnabled() override {
+    return fake_->status(0).state == DriveState::kOperationEnabled && fake_->status(1).state == DriveState::kOperationEnabled;
+  }
+  void cutLink() override { fake_->setSilent(1, true); }  // the right drive's cable cut
+  void restoreLink() override { fake_->setSilent(1, false); }
+
+ private:
+  CanRig() = default;
+  // Drive units as on the wire (the geometry inverts the mirrored right drive).
+  [[nodiscard]] cia402::BodyTwist twist(std::int32_t left_cps, std::int32_t right_cps) const {
+    return cia402::twistFromWheelCounts(geometry_, left_cps, right_cps);
+  }
+  [[nodiscard]] double wheelM(int i) {  // rim travel, forward positive
+    const double c = fake_->status(i).position_counts;
+    const bool inverted = i == 0 ? geometry_.invert_left : geometry_.invert_right;
+    return cia402::metresFromCounts(geometry_, inverted ? -c : c);
+  }
+  LinuxClock clock_;
+  cia402::DiffDriveGeometry geometry_{};
+  FdCanTransport master_bus_, drive_bus_;
+  std::unique_ptr<sim::Cia402DriveFake> fake_;
+  std::unique_ptr<Cia402Link> link_;
+};
+
+INSTANTIATE_TEST_SUITE_P(
+    Cia402, MotorLinkContract,
+    ::testing::Values(test::RigFactory{"Cia402LinkSocketpair", [] { return CanRig::make(false); }},
+                      test::RigFactory{"Cia402LinkVcan", [] { return CanRig::make(true); }}),
+    test::rigName);
+
+INSTANTIATE_TEST_SUITE_P(Transports, Cia402LinkBackend, ::testing::Values("socketpair", "vcan"),
                          [](const auto& param_info) { return param_info.param; });
 
 // The transport itself: same bytes both ways over a socketpair, closed peer reported.

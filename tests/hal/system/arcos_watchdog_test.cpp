@@ -1,7 +1,10 @@
 // The robot's own watchdog and what footfollow does about silence:
-//  - a child process drives the fake over a pty and is SIGKILLed: the fake stops on its own;
+//  - a child process drives the fake over a pty and is SIGKILLed: the fake stops on its own
+//    (real time across two processes: the fake's thread on LinuxClock; what is asserted is the
+//    robot's own clock, exact to its 1 ms sub-step, and margins that hold on a loaded host);
 //  - a robot that goes silent: the link reports kLinkLost, zeroes the robot's setpoint before
-//    giving up, and after reconnecting never moves again by itself.
+//    giving up, and after reconnecting never moves again by itself (link and fake in lock-step
+//    on a SimClock, arcos_lockstep.hpp: the detection time is exact).
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -12,7 +15,9 @@
 #include <cstdio>
 #include <string>
 
+#include "arcos_lockstep.hpp"
 #include "footfollow/hal/linux/arcos_link.hpp"
+#include "footfollow/hal/linux/linux_clock.hpp"
 #include "footfollow/hal/linux/serial_port.hpp"
 #include "footfollow/hal/sim/fake_pioneer.hpp"
 
@@ -24,9 +29,10 @@ using sim::FakePioneerConfig;
 [[noreturn]] void childDrive(const std::string& path) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   SerialPort port(path);
+  LinuxClock clock;
   ArcosLinkConfig cfg;
   cfg.sip_timeout_ms = 5000;  // a starved child must not drop the link: only the kill stops it
-  ArcosLink link(port, cfg);
+  ArcosLink link(port, clock, cfg);
   if (!link.open() || !link.enableMotors(true)) ::_exit(3);
   for (;;) {  // streams VEL 200 mm/s (as VEL/PULSE) every 20 ms until killed
     (void)link.send({0.2f, 0.0f});
@@ -44,7 +50,8 @@ TEST(ArcosWatchdog, SigkilledClientTheFakeRobotStopsOnItsOwn) {
   const pid_t child = ::fork();  // before any thread exists in this process
   ASSERT_GE(child, 0);
   if (child == 0) childDrive(path);
-  ASSERT_TRUE(fake.startThread());
+  LinuxClock clock;
+  ASSERT_TRUE(fake.startThread(clock));
   bool driving = false;
   for (int i = 0; i < 1000 && !driving; ++i) {
     driving = fake.truth().v_mps > 0.199;
@@ -52,14 +59,14 @@ TEST(ArcosWatchdog, SigkilledClientTheFakeRobotStopsOnItsOwn) {
   }
   ASSERT_TRUE(driving) << "child never got the robot moving";
   ::usleep(300000);
-  const std::int64_t t_kill = FakePioneer::nowNs();
+  const std::int64_t t_kill = clock.now_ns();
   ASSERT_EQ(::kill(child, SIGKILL), 0);
   int status = 0;
   ::waitpid(child, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status));
 
   sim::FakeGroundTruth t{};
-  while (FakePioneer::nowNs() - t_kill < 5'000'000'000) {
+  while (clock.now_ns() - t_kill < 5'000'000'000) {
     t = fake.truth();
     if (t.watchdog_tripped && t.v_mps == 0.0) break;
     ::usleep(1000);
@@ -83,43 +90,43 @@ TEST(ArcosWatchdog, SigkilledClientTheFakeRobotStopsOnItsOwn) {
 }
 
 TEST(ArcosWatchdog, SilentRobotLinkLostZeroesSetpointAndNeverRestarts) {
-  FakePioneer fake;  // resumes the last setpoint on new traffic, like the real firmware
-  ASSERT_TRUE(fake.openPty());
-  ASSERT_TRUE(fake.startThread());
-  SerialPort port(fake.devicePath());
   ArcosLinkConfig cfg;
   cfg.sip_timeout_ms = 300;
-  ArcosLink link(port, cfg);
+  test::ArcosSimRig rig(test::Wire::kPty, cfg);  // the fake resumes the last setpoint on new traffic
+  FakePioneer& fake = rig.fake();
+  ArcosLink& link = rig.link();
   ASSERT_TRUE(link.open());
   ASSERT_TRUE(link.enableMotors(true));
   for (int i = 0; i < 50; ++i) {
     (void)link.send({0.2f, 0.0f});
     (void)link.poll();
-    ::usleep(20000);
+    rig.advance(20);
   }
   ASSERT_GT(fake.truth().v_mps, 0.15);
-  fake.stopThread();  // the robot hangs: no SIPs, nothing processed
-  const std::int64_t t0 = FakePioneer::nowNs();
+  rig.freezeFake(true);  // the robot hangs: no SIPs, nothing processed
+  const std::int64_t t0 = rig.now_ns();
   Fault seen = Fault::kNone;
-  while (seen == Fault::kNone && FakePioneer::nowNs() - t0 < 2'000'000'000) {
+  while (seen == Fault::kNone && rig.now_ns() - t0 < 2'000 * test::kMs) {
     (void)link.send({0.2f, 0.0f});
     if (auto r = link.poll(); !r) seen = r.error();
-    ::usleep(20000);
+    rig.advance(20);
   }
-  const double detect_ms = static_cast<double>(FakePioneer::nowNs() - t0) * 1e-6;
+  const double detect_ms = static_cast<double>(rig.now_ns() - t0) * 1e-6;
   std::printf("SIP silence reported as %s after %.0f ms (sip_timeout_ms = 300)\n", faultName(seen), detect_ms);
   EXPECT_EQ(seen, Fault::kLinkLost);
-  EXPECT_LT(detect_ms, 300 + 400);  // generous: CI machines are loaded; the figure is printed
-  ASSERT_TRUE(fake.startThread());  // the robot comes back; the link keeps polling (reopens)
+  // Last SIP at most one SIP period (100 ms) before the freeze, then 300 ms, polled every 20 ms.
+  EXPECT_GE(detect_ms, 300 - 100);
+  EXPECT_LE(detect_ms, 300 + 20 + 20);
+  rig.freezeFake(false);  // the robot comes back; the link keeps polling (reopens)
   bool up = false;
   for (int i = 0; i < 1000 && !up; ++i) {
     up = link.poll().has_value();
-    ::usleep(5000);
+    rig.advance(5);
   }
   EXPECT_TRUE(up);
   for (int i = 0; i < 100; ++i) {
     (void)link.poll();
-    ::usleep(10000);
+    rig.advance(10);
   }
   const auto t = fake.truth();
   std::printf("after the robot came back: v_set %.3f m/s, v %.3f m/s, motors %s\n", t.v_set_mps, t.v_mps,

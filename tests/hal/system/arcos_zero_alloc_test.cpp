@@ -1,6 +1,7 @@
 // No heap allocation after open(): 10,000 send()+poll() iterations of ArcosLink over a pty to
-// the fake Pioneer (on its own thread, not counted), plus stopNow/enable, count zero
-// allocations on the calling thread. malloc/calloc/realloc and operator new are interposed with
+// the fake Pioneer, plus stopNow/enable, count zero allocations on the calling thread. Link and
+// fake run in lock-step on one SimClock (arcos_lockstep.hpp), so the fake is serviced on the
+// counted thread too, and no poll can fail because the host is slow. malloc/calloc/realloc and operator new are interposed with
 // a per-thread counter for this executable (test_hal_system); the first test proves it counts.
 // NOTE: only one such interposer may exist per test executable.
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <new>
 #include <vector>
 
+#include "arcos_lockstep.hpp"
 #include "footfollow/hal/linux/arcos_link.hpp"
 #include "footfollow/hal/linux/serial_port.hpp"
 #include "footfollow/hal/sim/fake_pioneer.hpp"
@@ -98,11 +100,8 @@ TEST(ArcosZeroAlloc, TenThousandSendPollIterationsAfterOpen) {
 #ifdef FF_ARCOS_NO_INTERPOSE
   GTEST_SKIP() << "interposition disabled under AddressSanitizer";
 #endif
-  sim::FakePioneer fake;
-  ASSERT_TRUE(fake.openPty());
-  ASSERT_TRUE(fake.startThread());
-  SerialPort port(fake.devicePath());
-  ArcosLink link(port);
+  test::ArcosSimRig rig(test::Wire::kPty);
+  ArcosLink& link = rig.link();
   ASSERT_TRUE(link.open());
   long n = 0;
   std::uint32_t packets = 0;
@@ -117,10 +116,7 @@ TEST(ArcosZeroAlloc, TenThousandSendPollIterationsAfterOpen) {
         ++ok_polls;
       }
       if (i % 2000 == 1999) link.stopNow();
-      if (i % 10 == 0) {
-        timespec ts{0, 1'000'000};
-        ::nanosleep(&ts, nullptr);  // let SIPs arrive: the loop spans a few seconds
-      }
+      rig.advance(1);  // 1 ms of simulated time per iteration: 10 s, 100 SIPs
     }
     (void)link.enableMotors(false);
     n = c.count();
@@ -128,7 +124,7 @@ TEST(ArcosZeroAlloc, TenThousandSendPollIterationsAfterOpen) {
   std::printf("10000 send+poll iterations: %ld heap allocations, %d good polls, %u SIPs\n", n, ok_polls, packets);
   EXPECT_EQ(n, 0);
   EXPECT_EQ(ok_polls, 10'000);
-  EXPECT_GT(packets, 5u);
+  EXPECT_GE(packets, 95u);
   link.close();
 }
 

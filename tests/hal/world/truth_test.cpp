@@ -1,8 +1,8 @@
 // The truth for the failure criterion: the feet's lowest image points agree with the rendered
-// shoes (label map), and world points project consistently with the firmware camera model.
+// shoes (label map), and the optical axis meets the floor where the rig says (the comparison with
+// the firmware camera model is in camera_rig_test.cpp).
 #include <cmath>
 
-#include "footfollow/camera/camera_model.hpp"
 #include "world_test_util.hpp"
 
 namespace ff::hal::world {
@@ -41,36 +41,16 @@ TEST(Truth, LowestPointIsTheRenderedShoeBottom) {
   EXPECT_GT(checked, 40);
 }
 
-#ifdef FF_TEST_HAVE_FW_CAMERA
-TEST(Truth, ProjectionMatchesTheFirmwareCameraModel) {
-  const World w = makeWorld(defaultWorldConfig());
-  RenderConfig rc;
-  auto r = makeRenderer(w, rc);
-  auto cam = camera::CameraModel::create(rc.camera);
-  ASSERT_TRUE(cam.has_value());
-  // The ground point at the image centre lies forward of the axle on the optical axis.
-  const Pose2 robot{2.0, -0.3, 0.4};
-  const camera::GroundPoint g = cam->targetGround();
-  // Axle frame: X' right, Z' forward -> world.
-  const double c = std::cos(robot.theta_rad), s = std::sin(robot.theta_rad);
-  const Vec3 p{robot.x_m + g.z_m * c + g.x_m * s, robot.y_m + g.z_m * s - g.x_m * c, 0.0};
-  const auto px = r->project(robot, p);
-  ASSERT_TRUE(px.has_value());
-  EXPECT_NEAR(px->x_px, rc.camera.intrinsics.cx_px, 1e-3);
-  EXPECT_NEAR(px->y_px, rc.camera.intrinsics.cy_px, 1e-3);
-}
-#endif
-
 TEST(Truth, CentreRayHitsTheGroundAtHOverTanTilt) {
   const World w = makeWorld(defaultWorldConfig());
   RenderConfig rc;
   auto r = makeRenderer(w, rc);
-  const auto& m = rc.camera.mount;
+  const CameraRig& m = rc.camera;
   const double ahead = m.forward_m + m.height_m / std::tan(m.tilt_rad);
   const auto px = r->project(Pose2{0.0, 0.0, 0.0}, Vec3{ahead, 0.0, 0.0});
   ASSERT_TRUE(px.has_value());
-  EXPECT_NEAR(px->x_px, rc.camera.intrinsics.cx_px, 1e-6);
-  EXPECT_NEAR(px->y_px, rc.camera.intrinsics.cy_px, 1e-6);
+  EXPECT_NEAR(px->x_px, rc.camera.cx_px, 1e-6);
+  EXPECT_NEAR(px->y_px, rc.camera.cy_px, 1e-6);
   EXPECT_FALSE(r->project(Pose2{}, Vec3{-1.0, 0.0, 0.0}).has_value());  // behind the camera
 }
 

@@ -15,8 +15,12 @@
 // A pixel of the tilted camera is cast as a ray to the ground plane (the feet are on the ground),
 // giving P = [X', H, Z'] in O'-X'Y'Z'; the virtual camera (same f) projects it by eq. 3:
 // x' = f X'/Z', y' = f H/Z'. The target s* (the tilted image centre) goes the same way.
+// The geometry uses Eigen's fixed-size types (no heap); Eigen is built with EIGEN_DONT_VECTORIZE
+// (cmake/FootfollowFirmware.cmake) so products round the same on every architecture.
 // Units: pixels (px), metres (m), radians (rad). Thread: any (immutable after create()).
-// Deterministic: yes (ff::detmath only). No allocation.
+// Deterministic: yes (ff::detmath and Eigen's unvectorised +, -, *, /). No allocation.
+#include <Eigen/Core>
+
 #include "footfollow/core/result.hpp"
 
 namespace ff::camera {
@@ -91,8 +95,9 @@ class CameraModel {
  private:
   CameraModel() = default;
   CameraParams p_{};
-  double sin_t_ = 0.0;
-  double cos_t_ = 1.0;
+  // Columns: the camera's axes X, Y, Z in the axle frame (a rotation by tilt_rad about X).
+  Eigen::Matrix3d camera_to_axle_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d origin_m_ = Eigen::Vector3d::Zero();  // optical centre in the axle frame
   Vec2 target_v_{};
   GroundPoint target_g_{};
 };

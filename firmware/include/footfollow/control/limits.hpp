@@ -20,16 +20,16 @@
 
 namespace ff::control {
 
-// Defaults for a Pioneer 3-DX (reasons in docs/control.md).
+// Defaults for a Pioneer 3-DX (reasons in docs/control.md, docs/config.md); declared in limits_params.hpp.
 struct LimitsConfig {
-  double v_max_mps = 0.9;
+  double v_max_mps = 1.2;       // Table 1 (the P3-DX's top speed)
   double w_max_radps = 1.5;
   double a_max_mps2 = 0.5;
   double alpha_max_radps2 = 1.75;
   bool allow_reverse = false;
   double d_stop_m = 0.60;     // axle centre to feet
   double d_resume_m = 0.70;   // > d_stop_m
-  double brake_decel_mps2 = 0.3;  // the base's deceleration (ARCOS TransDecel, P3-DX default 300 mm/s^2)
+  double brake_decel_mps2 = 0.5;  // the base's deceleration (ARCOS TransDecel; Table 1: = a_max_mps2)
   double dt_max_s = 0.2;      // longer ticks are clamped (a late frame must not allow a jump)
 };
 

@@ -32,6 +32,7 @@ enum class Fault : std::uint16_t {
   kProtocol = 18,         // malformed or unexpected reply (HAL)
   kUnsupported = 19,      // device lacks a needed capability (HAL)
   kTickJitter = 20,       // control tick early, late or missing
+  kInternal = 21,         // an internal error bit is set ("cannot happen"): stops, blocks arming
 };
 
 const char* faultName(Fault f) noexcept;
@@ -58,6 +59,7 @@ class InternalErrors {
   [[nodiscard]] bool has(InternalError e) const noexcept { return (bits_ & static_cast<std::uint32_t>(e)) != 0; }
   [[nodiscard]] std::uint32_t bits() const noexcept { return bits_; }
   [[nodiscard]] bool any() const noexcept { return bits_ != 0; }
+  void merge(const InternalErrors& o) noexcept { bits_ |= o.bits_; }
 
  private:
   std::uint32_t bits_ = 0;

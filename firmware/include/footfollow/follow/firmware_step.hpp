@@ -49,6 +49,12 @@ class FirmwareStep {
 
   [[nodiscard]] const track::FeetTracker& tracker() const noexcept { return tracker_; }
   [[nodiscard]] State state() const noexcept { return loop_ ? loop_->state() : State::kStopped; }
+  // Sticky internal errors of the tracker and the follow loop together (InternalError bits).
+  [[nodiscard]] InternalErrors internalErrors() const noexcept {
+    InternalErrors e = tracker_.internalErrors();
+    if (loop_) e.merge(loop_->internalErrors());
+    return e;
+  }
 
  private:
   FirmwareConfig cfg_{};

@@ -1,7 +1,7 @@
 #pragma once
 // The control loop: one absolute-time periodic tick (Clock::sleepUntil, 50 Hz by default) on the
 // RT thread. Each tick: poll the motor link (non-blocking), read the latest firmware output (wait-
-// free triple buffer), let the Supervisor decide, then send exactly one wheel command: the
+// free triple buffer; a new one is logged as a kFrame row), let the Supervisor decide, then send exactly one wheel command: the
 // firmware's (sanitised) when all is clear, zero otherwise. On the tick a stop latches it sends
 // zero and then disables the motors. Only this loop sends keep-alives, so if it hangs the
 // robot's own watchdog acts. Inside tick(): no I/O except the motor link's calls, no lock, no
@@ -62,9 +62,15 @@ class ControlLoop {
   [[nodiscard]] std::uint32_t ticks() const noexcept { return ticks_.load(std::memory_order_acquire); }
   [[nodiscard]] Fault stopReason() const noexcept { return reason_.load(std::memory_order_acquire); }
   [[nodiscard]] std::int64_t period_ns() const noexcept { return sup_.config().tick_period_ns; }
+  // The base's state as the last tick polled it (the thread that runs tick(): the simulator).
+  [[nodiscard]] const hal::MotorState& lastMotorState() const noexcept { return state_; }
+  // The next tick's deadline (owner/scheduler thread; valid after begin()).
+  [[nodiscard]] std::int64_t nextDeadline_ns() const noexcept { return next_ns_; }
 
  private:
   void log(const TickReport& r, LogKind kind, std::int64_t late_ns, std::int32_t age_us) noexcept;
+  void pollLink(std::int64_t t_wake_ns) noexcept;
+  [[nodiscard]] TickInputs inputs(const TickReport& r, std::int64_t t_out_ns) const noexcept;
 
   ControlLoopWiring w_;
   Supervisor sup_;
@@ -76,6 +82,7 @@ class ControlLoop {
   bool motors_disabled_ = false;
   hal::MotorState state_{};
   FirmwareOutput out_{};
+  std::int64_t logged_output_ns_ = 0;  // t_done of the last output logged as a kFrame row
   std::atomic<bool> rearm_requested_{false};
   std::atomic<std::uint32_t> ticks_{0};
   std::atomic<Fault> reason_{Fault::kNone};

@@ -1,16 +1,21 @@
 #pragma once
-// The frame thread: acquire a frame (blocking, with a timeout), run the firmware step, publish the
-// output for the control loop (wait-free), release the frame. Frames are handled as they arrive;
-// a camera that stops delivering simply stops the outputs, and the supervisor's frame timeout
-// stops the wheels. Normal (non-RT) priority. Thread: start/stop from the owner; loop on its own.
+// The vision thread: acquire a frame (blocking, with a timeout), run the firmware step on it with
+// the frame's capture time, publish the output for the control loop (wait-free), release the
+// frame. Frames are handled as they arrive; a camera that stops delivering simply stops the
+// outputs, and the supervisor's frame timeout stops the wheels.
+// Threads: start() runs once() in a loop on its own thread, SCHED_FIFO at a priority below the
+// control tick (RtSettings; falls back to SCHED_OTHER with a report, like the tick); the
+// simulator instead calls once() from its scheduler. stop() and the getters from the owner.
+// once() does no allocation, lock or blocking call other than the camera's acquire().
 #include <atomic>
-#include <thread>
+#include <cstdint>
 
 #include "footfollow/hal/camera.hpp"
 #include "footfollow/hal/clock.hpp"
 #include "footfollow/platform/firmware_output.hpp"
 #include "footfollow/platform/light_status.hpp"
 #include "footfollow/platform/perf_counters.hpp"
+#include "footfollow/platform/rt_thread.hpp"
 #include "footfollow/platform/triple_buffer.hpp"
 #include "footfollow/platform/vision_step.hpp"
 
@@ -36,16 +41,22 @@ class FrameWorker {
 
   // Processes one frame if one comes within the timeout. Returns the camera's error, if any.
   Status once() noexcept;
-  void start();
+  // Starts the vision thread with these settings; false if it could not be created.
+  bool start(const RtSettings& rt);
+  // What the vision thread was granted (valid after start()).
+  [[nodiscard]] RtReport report() { return thread_.report(); }
   void stop() noexcept;
   [[nodiscard]] std::uint64_t frames() const noexcept { return frames_.load(std::memory_order_relaxed); }
   [[nodiscard]] std::uint64_t cameraErrors() const noexcept { return errors_.load(std::memory_order_relaxed); }
+  // The output of the last once(): only for a caller that runs once() itself (the simulator).
+  [[nodiscard]] const FirmwareOutput& lastOutput() const noexcept { return last_; }
 
  private:
   FrameWorkerWiring w_;
   std::atomic<bool> quit_{false};
   std::atomic<std::uint64_t> frames_{0}, errors_{0};
-  std::thread thread_;
+  RtThread thread_;
+  FirmwareOutput last_{};
 };
 
 }  // namespace ff::platform

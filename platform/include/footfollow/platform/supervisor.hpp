@@ -8,8 +8,9 @@
 //   motor link error [kLinkLost]; no status packet for > status_timeout [kLinkLost];
 //   e-stop [kEStop]; bumper or stall [kBumperOrStall]; no firmware output for > frame_timeout
 //   [kFrameTimeout]; firmware step longer than its budget [kOverrun]; light sensor failed or
-//   silent for > light_timeout, if required [kLightSensor]; target lost [kTrackLost]; the firmware's
-//   own latched stop [its fault].
+//   silent for > light_timeout, if required [kLightSensor]; an internal-error bit in the firmware
+//   output [kInternal] (sticky, so it also blocks re-arming); target lost [kTrackLost]; the
+//   firmware's own latched stop [its fault].
 // Pure: no clock, no I/O, no allocation; deterministic. Thread: the control loop only.
 #include <cstdint>
 
@@ -40,6 +41,7 @@ struct TickInputs {
   std::int64_t last_step_ns = 0;
   FollowMode mode = FollowMode::kIdle;
   Fault firmware_fault = Fault::kNone;
+  std::uint32_t internal_errors = 0;  // ff::InternalError bits of the latest firmware output
   bool light_failed = false;
   std::int64_t t_last_light_ns = 0;  // last good light reading
 };

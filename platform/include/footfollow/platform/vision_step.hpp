@@ -1,5 +1,5 @@
 #pragma once
-// The firmware step as the platform sees it: one call per camera frame, on the frame thread.
+// The firmware step as the platform sees it: one call per camera frame, on the vision thread.
 // Implementations wrap the pure firmware (firmware/follow); tests use scripted ones. The step must
 // not allocate, block or read clocks: time and sensor values arrive in StepInputs.
 #include <cstdint>
@@ -12,7 +12,8 @@ namespace ff::platform {
 
 struct StepInputs {
   const hal::Frame* frame = nullptr;
-  std::int64_t t_ns = 0;            // loop-clock time the frame was handed over
+  std::int64_t t_ns = 0;            // the frame's capture time (driver timestamp, loop clock): the
+                                    // firmware's only time input, so dt is capture-to-capture
   float illuminance_lx = 0.0f;
   bool light_ok = true;
   hal::MotorState motor{};          // latest status from the base

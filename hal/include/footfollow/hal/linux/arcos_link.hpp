@@ -11,6 +11,10 @@
 //    transport error, takes the link down (Fault::kLinkLost / kIo); it then reopens with
 //    exponential backoff from inside poll() without blocking. After a reopen the motors are
 //    disabled and no setpoint is resent: motion never restarts on its own.
+// Time: every reading and every wait goes through the injected Clock (LinuxClock on the robot,
+// SimClock in tests and the simulator; with SimClock kAutoAdvance a wait jumps simulated time, so
+// a whole handshake runs on one thread if the transport answers). Only the transport's own
+// read/write timeouts (poll() on fds, in ms) are real time.
 // Thread: one (the control thread) for every method. No allocation after open().
 #include <array>
 #include <cstdint>
@@ -20,7 +24,8 @@
 #include "footfollow/hal/arcos/handshake.hpp"
 #include "footfollow/hal/arcos/odometry.hpp"
 #include "footfollow/hal/arcos/tx_pacer.hpp"
-#include "footfollow/hal/linux/arcos_transport.hpp"
+#include "footfollow/hal/arcos_transport.hpp"
+#include "footfollow/hal/clock.hpp"
 #include "footfollow/hal/motor_link.hpp"
 
 namespace ff::hal {
@@ -57,7 +62,7 @@ struct ArcosLinkStats {
 
 class ArcosLink final : public MotorLink {
  public:
-  ArcosLink(ArcosTransport& transport, const ArcosLinkConfig& cfg = {});
+  ArcosLink(ArcosTransport& transport, Clock& clock, const ArcosLinkConfig& cfg = {});
   ~ArcosLink() override;
   ArcosLink(const ArcosLink&) = delete;
   ArcosLink& operator=(const ArcosLink&) = delete;
@@ -89,6 +94,7 @@ class ArcosLink final : public MotorLink {
   void flush(std::int64_t now);
   void writeFrame(const arcos::Frame& f, std::int64_t now);
   bool writeSpaced(const arcos::Frame& f);  // waits out the gap; for stop/close paths
+  void waitUntil(std::int64_t t_ns);        // clock_.sleepUntil if t_ns is ahead
   void startConnect(std::int64_t now);
   void onHandshakeDone(std::int64_t now);
   void stepBaudSwitch(std::int64_t now);
@@ -98,6 +104,7 @@ class ArcosLink final : public MotorLink {
   [[nodiscard]] Status notUp() const;
 
   ArcosTransport& transport_;
+  Clock& clock_;
   ArcosLinkConfig cfg_;
   Phase phase_ = Phase::kClosed;
   Fault last_fault_ = Fault::kNone;

@@ -1,41 +1,17 @@
 #pragma once
-// Byte transport under the ARCOS link: a serial port (SerialPort) or a TCP stream (TcpStream).
-// Non-blocking file descriptors with poll() timeouts; no call blocks longer than its timeout.
-// One thread (the link's owner) calls every method. No allocation after construction.
+// poll()-based helpers shared by the fd transports under the ARCOS link (SerialPort, TcpStream).
+// The ArcosTransport interface itself is footfollow/hal/arcos_transport.hpp.
+// Thread: the transport's owner. No allocation. hal/linux only.
 #include <cstddef>
 #include <cstdint>
 #include <span>
 
 #include "footfollow/core/result.hpp"
+#include "footfollow/hal/arcos_transport.hpp"
 
-namespace ff::hal {
-
-class ArcosTransport {
- public:
-  virtual ~ArcosTransport();
-  // Opens (or reopens) the device. Fault::kIo with errno logged into lastErrno().
-  [[nodiscard]] virtual Status open() = 0;
-  virtual void close() = 0;
-  [[nodiscard]] virtual bool isOpen() const = 0;
-  // Reads what is available, waiting up to timeout_ms (0: do not wait) for the first byte.
-  // Returns 0 if nothing arrived; Fault::kIo on error or hang-up (cable pulled, peer closed).
-  [[nodiscard]] virtual Result<std::size_t> read(std::span<std::uint8_t> out, int timeout_ms) = 0;
-  // Writes all bytes, waiting up to timeout_ms for room. Fault::kIo on error, kTimeout if stuck.
-  [[nodiscard]] virtual Status write(std::span<const std::uint8_t> bytes, int timeout_ms) = 0;
-  // Serial only: line speed in baud (0 if not a serial line) and switching it.
-  [[nodiscard]] virtual int baud() const { return 0; }
-  [[nodiscard]] virtual Status setBaud(int /*baud*/) { return fail(Fault::kUnsupported); }
-  [[nodiscard]] int lastErrno() const noexcept { return last_errno_; }
-
- protected:
-  int last_errno_ = 0;
-};
-
-// poll()-based helpers shared by the fd transports (hal/linux only).
-namespace fdio {
+namespace ff::hal::fdio {
+// Reads what is available on fd, waiting up to timeout_ms for the first byte; 0 if nothing.
 [[nodiscard]] Result<std::size_t> readFd(int fd, std::span<std::uint8_t> out, int timeout_ms, int& err) noexcept;
+// Writes all bytes, waiting up to timeout_ms (CLOCK_MONOTONIC, see linux_clock.hpp) for room.
 [[nodiscard]] Status writeFd(int fd, std::span<const std::uint8_t> bytes, int timeout_ms, bool socket, int& err) noexcept;
-[[nodiscard]] std::int64_t monotonicNs() noexcept;
-}  // namespace fdio
-
-}  // namespace ff::hal
+}  // namespace ff::hal::fdio

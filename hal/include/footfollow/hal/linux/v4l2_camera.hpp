@@ -5,7 +5,11 @@
 //   start(): QBUF all, STREAMON.   acquire(): poll(timeout), DQBUF.   release(): QBUF.
 //   stop():  STREAMOFF.   close(): munmap, close.
 // Frame timestamps are the driver's CLOCK_MONOTONIC buffer timestamps; driver sequence numbers
-// give dropped-frame counts. ENODEV (unplug) makes acquire() fail with Fault::kIo and the camera
+// give dropped-frame counts. The injected Clock times everything else (reopen backoff, the DQBUF
+// time behind stats().last_latency_ns, the fallback stamp of a driver without monotonic stamps).
+// The driver's stamps are always CLOCK_MONOTONIC: with a clock other than LinuxClock (a SimClock)
+// t_capture_ns and last_latency_ns mix two time bases and mean nothing; use LinuxClock with a
+// real device. acquire() timeouts are poll() timeouts (real ms). ENODEV (unplug) makes acquire() fail with Fault::kIo and the camera
 // then reopens itself from acquire() with exponential backoff (the reopen allocates; steady-state
 // capture never does).
 // Thread: one thread (the frame thread) for everything. Not deterministic (real device).
@@ -14,6 +18,7 @@
 #include <string>
 
 #include "footfollow/hal/camera.hpp"
+#include "footfollow/hal/clock.hpp"
 
 namespace ff::hal {
 
@@ -53,7 +58,7 @@ struct V4l2Stats {
   std::uint64_t error_buffers = 0;  // V4L2_BUF_FLAG_ERROR
   std::uint32_t reopens = 0;
   std::uint32_t device_lost = 0;
-  std::int64_t last_latency_ns = 0; // CLOCK_MONOTONIC at DQBUF minus the driver timestamp
+  std::int64_t last_latency_ns = 0; // clock.now_ns() at DQBUF minus the driver timestamp
 };
 
 struct V4l2ControlSupport {
@@ -63,7 +68,8 @@ struct V4l2ControlSupport {
 
 class V4l2Camera final : public Camera {
  public:
-  explicit V4l2Camera(V4l2CameraConfig cfg) : cfg_(std::move(cfg)) {}
+  // The clock must outlive the camera.
+  V4l2Camera(V4l2CameraConfig cfg, const Clock& clock) : cfg_(std::move(cfg)), clock_(clock) {}
   ~V4l2Camera() override;
   V4l2Camera(const V4l2Camera&) = delete;
   V4l2Camera& operator=(const V4l2Camera&) = delete;
@@ -102,6 +108,7 @@ class V4l2Camera final : public Camera {
   [[nodiscard]] Status tryReopen();
 
   V4l2CameraConfig cfg_;
+  const Clock& clock_;
   V4l2Info info_;
   V4l2Stats stats_;
   V4l2ControlSupport ctl_;

@@ -3,11 +3,13 @@
 // opens the slave, optionally through a stable symlink) and/or on TCP (127.0.0.1 only).
 // Two ways to run it:
 //  - stepped: the simulator calls service(t_ns) with its own (possibly faster) time;
-//  - threaded: startThread() services it every ~1 ms on CLOCK_MONOTONIC.
+//  - threaded: startThread(clock) services it every ~1 ms of wall time, at clock.now_ns()
+//    (LinuxClock for real time, or a SimClock another thread advances).
 // A pty baud mismatch is simulated: while the slave's termios speed differs from the robot's
 // host speed (after HOSTBAUD), bytes in both directions are dropped, as garbage would be.
 // Thread: service()/open/close from one thread (or the internal one); the accessors are
-// thread-safe (a mutex). Test/sim code: may allocate.
+// thread-safe (a mutex). Test/sim code: may allocate. truth().bytes_rx/bytes_tx/bytes_dropped
+// count the wire traffic, so a lock-step can wait until every byte in flight has arrived.
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "footfollow/core/result.hpp"
+#include "footfollow/hal/clock.hpp"
 #include "footfollow/hal/sim/fake_pioneer_robot.hpp"
 
 namespace ff::hal::sim {
@@ -39,9 +42,9 @@ class FakePioneer {
 
   // Non-blocking: accept, read, step the robot to t_ns, write its output.
   void service(std::int64_t t_ns);
-  [[nodiscard]] Status startThread();
+  // The clock must outlive the thread (stopThread() or the destructor).
+  [[nodiscard]] Status startThread(Clock& clock);
   void stopThread();
-  [[nodiscard]] static std::int64_t nowNs();
 
   [[nodiscard]] FakeGroundTruth truth() const;
   [[nodiscard]] std::vector<FakeCommand> commands() const;  // all kept, oldest first
@@ -56,6 +59,8 @@ class FakePioneer {
 
  private:
   void serviceLocked(std::int64_t t_ns);
+  void receiveLocked(bool mismatch, std::int64_t t_ns);
+  void transmitLocked(bool mismatch);
   [[nodiscard]] bool baudMismatch() const;
   void run();
 
@@ -65,6 +70,8 @@ class FakePioneer {
   std::string slave_name_, symlink_;
   int listen_fd_ = -1, client_fd_ = -1;
   std::uint16_t tcp_port_ = 0;
+  std::uint64_t bytes_rx_ = 0, bytes_tx_ = 0, bytes_dropped_ = 0;
+  Clock* clock_ = nullptr;  // the thread's, set by startThread()
   std::thread thread_;
   std::atomic<bool> running_{false};
 };

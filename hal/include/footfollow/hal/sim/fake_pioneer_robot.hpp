@@ -55,6 +55,10 @@ struct FakeGroundTruth {
   std::uint32_t sips_sent = 0, packets_rx = 0, checksum_errors = 0;
   std::uint32_t opens = 0, closes = 0, watchdog_trips = 0;
   int robot_baud = 9600;
+  // Filled by FakePioneer (the wire around the robot), for a lock-step to know what is in flight:
+  std::uint64_t bytes_rx = 0;       // read from the pty master / TCP client (before mismatch drops)
+  std::uint64_t bytes_tx = 0;       // left the output buffer: written to the peer, or dropped
+  std::uint64_t bytes_dropped = 0;  // the part of bytes_tx that never reached a peer (mismatch, no client)
 };
 
 class FakePioneerRobot {

@@ -1,11 +1,12 @@
 #pragma once
 // WorldRenderer: what the robot's camera sees. Given the robot pose (world frame, from odometry)
-// and a simulated time, it casts one ray per pixel from the tilted camera (same parameter meanings
-// as the firmware's ff::camera::CameraParams: f, principal point, height, tilt down, forward and
-// lateral offsets from the axle centre) into the corridor box, the shoe boxes and the leg
-// cylinders, shades the hit (Lambertian, illuminance at the hit's x, lighting-geometry factor,
-// soft contact shadows around the feet, occlusion near the floor for the legs), blurs it by the
-// lens/optical low-pass PSF ([1 2 1]^2/16) and feeds the mean electrons of each pixel to the RadiometricSensor, which returns a YUYV (and BGR) frame.
+// and a simulated time, it casts one ray per pixel from the world's own tilted camera
+// (RenderConfig::camera, a CameraRig: f, principal point, height, tilt down, forward and lateral
+// offsets from the axle centre) into the corridor box, the shoe boxes and the leg cylinders,
+// shades the hit (Lambertian, illuminance at the hit's x, lighting-geometry factor, soft contact
+// shadows around the feet, occlusion near the floor for the legs), blurs it by the lens/optical
+// low-pass PSF ([1 2 1]^2/16) and feeds the mean electrons of each pixel to the
+// RadiometricSensor, which returns a YUYV (and BGR) frame.
 // The person is posed at the middle of the exposure (no motion blur, no rolling shutter).
 // The default row-pass tracer computes exactly the same radiance as the per-pixel reference
 // (RenderConfig::referenceTracer), so the frames are bit-identical; it only skips the work.
@@ -17,13 +18,16 @@
 #include <cstdint>
 #include <memory>
 
-#include "footfollow/camera/camera_model.hpp"
 #include "footfollow/core/image.hpp"
 #include "footfollow/core/result.hpp"
+#include "footfollow/hal/sim/world/camera_rig.hpp"
 #include "footfollow/hal/sim/world/sensor_model.hpp"
 #include "footfollow/hal/sim/world/world.hpp"
 
 namespace ff::hal::world {
+namespace detail {
+class RowTracer;
+}
 
 // Label map values.
 enum Label : std::uint8_t {
@@ -39,7 +43,7 @@ enum Label : std::uint8_t {
 constexpr std::uint8_t personLabel(int person, int part) noexcept { return static_cast<std::uint8_t>(10 * (person + 1) + part); }
 
 struct RenderConfig {
-  camera::CameraParams camera{};  // must match the firmware's camera model for a fair loop
+  CameraRig camera{};             // the camera the robot really has (the firmware has its own model)
   SensorConfig sensor{};
   bool labels = true;             // fill the label map
   int geometryBlock_px = 1;       // 1: a ray per pixel; 2: a ray per 2x2 Bayer block (4x fewer rays)
@@ -73,7 +77,8 @@ class WorldRenderer {
   // Renders the frame whose exposure starts at t_s, from robot pose `robot`. A non-finite pose or
   // time (or |theta| > 1e6 rad, |t| > 1e8 s) gives valid = false and a black frame, never a crash.
   RenderedFrame render(const Pose2& robot, double t_s) noexcept;
-  // Projects a world point; Fault::kNearHorizon if behind (or almost at) the camera plane.
+  // Projects a world point (projectPx() rounded to float); Fault::kNearHorizon if behind (or
+  // almost at) the camera plane.
   [[nodiscard]] Result<PointPx> project(const Pose2& robot, Vec3 p_world) const noexcept;
   // Truth of one foot in the image.
   [[nodiscard]] FootPx footPx(const Pose2& robot, const BoxPrim& shoe) const noexcept;
@@ -83,13 +88,15 @@ class WorldRenderer {
   [[nodiscard]] int height() const noexcept { return h_; }
   void reset() noexcept { sensor_->reset(); }
 
-  struct CameraFrame {  // camera centre and axes in the world frame
-    Vec3 o, right, down, fwd;
-  };
-  [[nodiscard]] CameraFrame cameraFrame(const Pose2& robot) const noexcept;
+  [[nodiscard]] const CameraRig& rig() const noexcept { return c_.camera; }
+  [[nodiscard]] CameraFrame cameraFrame(const Pose2& robot) const noexcept { return world::cameraFrame(c_.camera, robot); }
 
  private:
   WorldRenderer(const World& w, const RenderConfig& c) noexcept : world_(w), c_(c) {}
+  RenderedFrame blankFrame(double t_s) noexcept;
+  void tracePerPixel(detail::RowTracer& tracer, const CameraFrame& cf) noexcept;
+  void blurAndExpose(int row) noexcept;
+  void traceBlocks(detail::RowTracer& tracer, const CameraFrame& cf) noexcept;
   const World& world_;
   RenderConfig c_;
   int w_ = 0, h_ = 0;

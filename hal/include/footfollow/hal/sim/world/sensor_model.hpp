@@ -74,7 +74,7 @@ struct FrameExposure {
 
 class RadiometricSensor {
  public:
-  // f_px, cx_px, cy_px: the lens (for the cos^4 falloff), as in ff::camera::Intrinsics.
+  // f_px, cx_px, cy_px: the lens (for the cos^4 falloff), as in CameraRig.
   [[nodiscard]] static Result<std::unique_ptr<RadiometricSensor>> create(const SensorConfig& c, double f_px, double cx_px,
                                                                          double cy_px, const char** why = nullptr);
   [[nodiscard]] const SensorConfig& config() const noexcept { return c_; }
@@ -100,7 +100,19 @@ class RadiometricSensor {
   // Sample a shot-noise count for mean mu (exposed for tests).
   [[nodiscard]] float sampleShot(float mu) noexcept;
   void blank() noexcept;  // fill the outputs with black (Y 16, Cb Cr 128; BGR 0); state unchanged
-  void reset() noexcept;  // back to the initial exposure, gain, white balance and RNG state
+  void reset() noexcept;  // back to the initial exposure mode, exposure, gain, white balance and RNG state
+
+  // Exposure control (the camera's V4L2-like controls). The next frame's exposure and gain: what
+  // beginFrame() will use (chosen by AE after the last frame, or set manually).
+  [[nodiscard]] double nextExposure_ms() const noexcept { return exposure_s_ * 1e3; }
+  [[nodiscard]] double nextGain() const noexcept { return gain_; }
+  [[nodiscard]] bool autoExposure() const noexcept { return autoExposure_; }
+  // Manual mode from the next frame: exposure in whole sensor rows within [minExposure_ms,
+  // maxExposure_ms] (maxExposure_ms <= the frame period), gain within [1, maxGain]. Non-finite
+  // values are ignored (the current ones stay).
+  void setManualExposure(double exposure_ms, double gain) noexcept;
+  // Auto exposure from the next frame, starting from the current exposure and gain.
+  void setAutoExposure() noexcept { autoExposure_ = true; }
 
  private:
   explicit RadiometricSensor(const SensorConfig& c) noexcept : c_(c) {}
@@ -123,6 +135,7 @@ class RadiometricSensor {
   std::array<std::int64_t, 3> count_{};
   std::int64_t saturated_ = 0;
   double exposure_s_ = 0.01, gain_ = 1.0;
+  bool autoExposure_ = true;
   std::array<double, 3> wb_{1.0, 1.0, 1.0};
   double rowTime_s_ = 0.0;
   double k0_ = 0.1;         // DN per electron at gain 1

@@ -1,0 +1,127 @@
+// Simulated camera over the world renderer (see header).
+#include "footfollow/hal/sim/world_camera.hpp"
+
+#include <cstdint>
+
+#include "footfollow/core/contract.hpp"
+#include "footfollow/core/detmath.hpp"
+
+namespace ff::hal::sim {
+namespace dm = ff::detmath;
+namespace {
+
+bool finiteF(float x) { return x == x && x - x == 0.0f; }
+
+std::int64_t msToNs(double ms) noexcept { return static_cast<std::int64_t>(ms * 1e6 + 0.5); }
+
+}  // namespace
+
+std::int64_t WorldCamera::gridTime_ns(std::int64_t m) const noexcept {
+  const double t = static_cast<double>(m) * 1e9 / cfg_.fps;
+  const double f = static_cast<double>(static_cast<std::int64_t>(t));
+  return static_cast<std::int64_t>(f > t ? f - 1.0 : f);  // floor
+}
+
+std::int64_t WorldCamera::readyDelay_ns() const noexcept {
+  return msToNs(renderer_.sensor().nextExposure_ms()) + msToNs(cfg_.readout_ms);
+}
+
+Status WorldCamera::open() {
+  const double sensorFps = renderer_.sensor().config().fps;
+  if (!(dm::isFinite(cfg_.fps) && cfg_.fps > 0.0 && cfg_.fps <= 1000.0) ||
+      !(dm::isFinite(cfg_.readout_ms) && cfg_.readout_ms >= 0.0 && cfg_.readout_ms <= 1000.0) ||
+      dm::absd(cfg_.fps - sensorFps) > 1e-9 * cfg_.fps)
+    return fail(Fault::kBadArgument);
+  open_ = true;
+  streaming_ = false;
+  held_ = false;
+  return {};
+}
+
+Status WorldCamera::start() {
+  if (!open_) return fail(Fault::kIo);
+  const std::int64_t now = clock_.now_ns();
+  // First grid index at or after now: estimate, then correct the rounding.
+  std::int64_t m = static_cast<std::int64_t>(static_cast<double>(now) * cfg_.fps / 1e9);
+  while (gridTime_ns(m - 1) >= now) --m;
+  while (gridTime_ns(m) < now) ++m;
+  m0_ = m;
+  k_ = 0;
+  held_ = false;
+  streaming_ = true;
+  return {};
+}
+
+Result<Frame> WorldCamera::acquire(int timeout_ms) {
+  if (!open_ || !streaming_) return fail(Fault::kIo);
+  if (held_) return fail(Fault::kTimeout);  // only the caller can free the one buffer
+  const std::int64_t delay = readyDelay_ns();
+  const std::int64_t ready = captureTime_ns(k_) + delay;
+  std::int64_t now = clock_.now_ns();
+  if (now < ready) {
+    const std::int64_t limit = now + static_cast<std::int64_t>(timeout_ms > 0 ? timeout_ms : 0) * 1000000;
+    clock_.sleepUntil(ready < limit ? ready : limit);
+    now = clock_.now_ns();
+    if (now < ready) return fail(Fault::kTimeout);
+  }
+  // The latest frame ready by now (late by whole periods: the others are dropped).
+  std::int64_t k = k_;
+  const auto behind = static_cast<std::int64_t>(static_cast<double>(now - ready) * cfg_.fps / 1e9);
+  if (behind > 1) k += behind - 1;
+  while (captureTime_ns(k + 1) + delay <= now) ++k;
+  const std::int64_t t_capture = captureTime_ns(k);
+  last_ = renderer_.render(pose_.robotPose(t_capture), static_cast<double>(t_capture) / 1e9);
+  k_ = k + 1;
+  Frame f;
+  f.image = last_.yuyv;
+  f.t_capture_ns = t_capture;
+  f.sequence = static_cast<std::uint32_t>(k);
+  f.buffer_index = 0;
+  held_ = true;
+  heldSequence_ = f.sequence;
+  return f;
+}
+
+void WorldCamera::release(const Frame& frame) {
+  if (!streaming_) return;
+  FF_EXPECTS(held_ && frame.sequence == heldSequence_ && frame.buffer_index == 0,
+             "WorldCamera::release: not the outstanding frame");
+  held_ = false;
+}
+
+void WorldCamera::stop() {
+  streaming_ = false;
+  held_ = false;
+}
+
+void WorldCamera::close() {
+  stop();
+  open_ = false;
+}
+
+Result<ExposureSettings> WorldCamera::exposure() const {
+  if (!open_) return fail(Fault::kIo);
+  const world::RadiometricSensor& s = renderer_.sensor();
+  ExposureSettings e;
+  e.auto_exposure = s.autoExposure();
+  e.exposure_ms = static_cast<float>(s.nextExposure_ms());
+  e.gain = static_cast<float>(s.nextGain());
+  return e;
+}
+
+Status WorldCamera::setExposure(const ExposureSettings& s) {
+  if (!finiteF(s.exposure_ms) || !finiteF(s.gain) || s.exposure_ms < 0.0f || s.gain < 0.0f)
+    return fail(Fault::kBadArgument);
+  if (!open_) return fail(Fault::kIo);
+  world::RadiometricSensor& sen = renderer_.sensor();
+  if (s.auto_exposure) sen.setAutoExposure();
+  else sen.setManualExposure(s.exposure_ms, s.gain);
+  return {};
+}
+
+std::int64_t WorldCamera::nextReady_ns() const noexcept {
+  if (!streaming_) return INT64_MAX;
+  return captureTime_ns(k_) + readyDelay_ns();
+}
+
+}  // namespace ff::hal::sim

@@ -1,0 +1,69 @@
+#pragma once
+// The simulated world as devices for the real-time program (`footfollow` with camera.backend =
+// "sim" / light.backend = "sim"): the same world, camera rig and light sensor that the lock-step
+// simulator builds (sim_devices.hpp), on the program's real clock, rendering from where the
+// simulated base really is (a PoseSource over the fake Pioneer's ground truth, or the odometry of
+// the fake CiA 402 drives). Not real-time safe (the fakes take locks): a simulator's devices.
+// Thread: create() on the owner; the camera from the vision thread, the light sensor from the
+// light thread. Allocation: create() only.
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "footfollow/core/result.hpp"
+#include "footfollow/hal/cia402/diff_drive.hpp"
+#include "footfollow/hal/clock.hpp"
+#include "footfollow/hal/sim/cia402_drive_fake.hpp"
+#include "footfollow/hal/sim/fake_pioneer.hpp"
+#include "footfollow/hal/sim/world/renderer.hpp"
+#include "footfollow/hal/sim/world/world.hpp"
+#include "footfollow/hal/sim/world/world_light_sensor.hpp"
+#include "footfollow/hal/sim/world_camera.hpp"
+#include "footfollow/platform/config.hpp"
+
+namespace ff::platform::sim {
+
+// The fake Pioneer's true pose, now (its own thread moves it).
+class FakePioneerPose final : public hal::world::PoseSource {
+ public:
+  explicit FakePioneerPose(const hal::sim::FakePioneer& fake) noexcept : fake_(fake) {}
+  [[nodiscard]] hal::world::Pose2 robotPose(std::int64_t) const override;
+
+ private:
+  const hal::sim::FakePioneer& fake_;
+};
+
+// Dead reckoning from the fake CiA 402 drives' position counters (they have no pose of their own).
+class DrivesPose final : public hal::world::PoseSource {
+ public:
+  DrivesPose(const hal::sim::Cia402DriveFake& drives, const hal::cia402::DiffDriveGeometry& g) noexcept
+      : drives_(drives), g_(g) {}
+  [[nodiscard]] hal::world::Pose2 robotPose(std::int64_t) const override;
+
+ private:
+  const hal::sim::Cia402DriveFake& drives_;
+  hal::cia402::DiffDriveGeometry g_;
+  mutable std::mutex mu_;
+  mutable bool have_ = false;
+  mutable std::int32_t left_ = 0, right_ = 0;
+  mutable hal::world::Pose2 pose_{};
+};
+
+class RealtimeWorld {
+ public:
+  [[nodiscard]] static Result<std::unique_ptr<RealtimeWorld>> create(const Config& c, hal::Clock& clock,
+                                                                     const hal::world::PoseSource& pose, std::string* why);
+  [[nodiscard]] hal::Camera& camera() noexcept { return *camera_; }
+  [[nodiscard]] hal::LightSensor& light() noexcept { return *light_; }
+
+ private:
+  RealtimeWorld() = default;
+  std::optional<hal::world::World> world_;
+  std::unique_ptr<hal::world::WorldRenderer> renderer_;
+  std::unique_ptr<hal::sim::WorldCamera> camera_;
+  std::optional<hal::world::WorldLightSensor> light_;
+};
+
+}  // namespace ff::platform::sim

@@ -1,0 +1,198 @@
+#include "experiment_results.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "plot.hpp"
+#include "sim_options.hpp"
+
+namespace ff::tool {
+namespace {
+namespace fs = std::filesystem;
+using platform::sim::RunSummary;
+
+void copyIf(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
+}
+
+// Plots, logs and overlay frames of trial 0 of each method, next to the page.
+std::vector<std::string> copyImages(const ExperimentRun& e, const fs::path& imgDir) {
+  std::error_code ec;
+  fs::create_directories(imgDir, ec);
+  // Overlay frames of an earlier run have other times in their names: remove them first.
+  for (const auto& de : fs::directory_iterator(imgDir, ec)) {
+    const std::string n = de.path().filename().string();
+    if (n.rfind("overlay_", 0) == 0 && de.path().extension() == ".png") fs::remove(de.path(), ec);
+  }
+  copyIf(fs::path(e.outDir) / "min_lux.png", imgDir / "min_lux.png");
+  copyIf(fs::path(e.outDir) / "trials.csv", imgDir / "trials.csv");
+  std::vector<std::string> overlays;
+  for (track::Method m : e.methods) {
+    const fs::path d = fs::path(e.outDir) / "trials" / (std::string(methodTag(m)) + "_000");
+    for (const char* f : {"lux.png", "lux_vs_x.png", "distance.png", "error.png", "run.csv"})
+      copyIf(d / f, imgDir / (std::string(methodTag(m)) + "_" + f));
+    for (const Trial& t : e.trials)
+      if (t.method == m && t.index == 0)
+        for (const std::string& f : t.out.overlayFiles) {
+          copyIf(d / f, imgDir / f);
+          overlays.push_back(f);
+        }
+  }
+  return overlays;
+}
+
+void methodSection(std::ofstream& md, const ExperimentRun& e) {
+  std::string files;
+  for (const std::string& f : e.configFiles) files += (files.empty() ? "`" : " + `") + fs::path(f).filename().string() + "`";
+  md << "## Method\n\n"
+        "Each trial is one run of the robot's own program against simulated devices (`platform/sim/`, "
+        "docs/simulation.md), with the robot's configuration "
+     << files
+     << " (`platform/config/`): the same `FollowStack` that `footfollow` runs on the robot (the vision step "
+        "on its frame, the control loop at `rt.tick_hz` with the supervisor's stop rules, the real `ArcosLink`), "
+        "driven by one scheduler in its real order and timing under a simulated clock:\n\n"
+        "1. the world advances (`hal/sim/world`: corridor, walking person with gait, the Fig. 7 illumination);\n"
+        "2. the world camera (`hal::sim::WorldCamera`, behind `hal::Camera`) exposes a YUYV frame from the simulated "
+        "base's true pose with its own camera rig; the frame is ready at the end of its exposure;\n"
+        "3. the vision step (background difference, colour model, two particle filters of 1200 particles, dividing "
+        "line, lowest points, state machine, IBVS, limits) runs on it with its capture time;\n"
+        "4. the next control tick sends the command through `ArcosLink` over a pty to the fake Pioneer, which moves "
+        "in simulated time (unicycle kinematics, acceleration limits) and sends a SIP every `sim.sip_period_ms` "
+        "(100 ms, as the P3-DX);\n"
+        "5. the world light sensor (behind `hal::LightSensor`) is read by the light worker every `light.period_ms`.\n\n"
+        "The bytes between the link and the fake go through a lock-step channel that waits (with a timeout) until "
+        "each side has what the other sent, so a run depends only on its configuration and seed (tested byte for "
+        "byte). Trial i uses seed "
+     << e.seed0
+     << " + i for both methods: the same walk (speeds U(0.8, 1.2) m/s per leg, lateral offsets, the stop and "
+        "dwell), the same camera noise, light-sensor noise and particle-filter seeds. Only the colour feature differs "
+        "(`tracker.feature`); camera, world, filters, controller and limits are identical and were not tuned per "
+        "method.\n\n"
+        "The person stands far down the corridor while the robot learns the background; walks up to about 1.25 m in "
+        "front of the robot and stands 2-3 s (the robot acquires by background difference); turns round and walks "
+        "the corridor from the lit area into the dark part (27.4 lx to 1.8 lx, Fig. 7) with two gentle turns and one "
+        "stop.\n\n";
+}
+
+void criterionSection(std::ofstream& md, const platform::sim::FailureCriterionConfig& c0) {
+  char crit[4096];
+  std::snprintf(crit, sizeof crit,
+                "## Failure criterion\n\n"
+                "A trial fails at the onset of the first of:\n\n"
+                "- **X = %.0f px for longer than Y = %.1f s**: the lowest-point error, measured as the worst of the two "
+                "tracked lowest points' distance to the nearest true lowest point of a shoe (from the renderer's ground "
+                "truth). X is about one shoe length in the image at the following distance; Y is twice the firmware's "
+                "LOST timeout. A frame with both feet in view but no lowest points counts as bad; frames with a foot "
+                "outside the image are not judged.\n"
+                "- **Z = %.1f m**: the true distance from the robot's axle to the feet exceeds Z (the person got away).\n"
+                "- the robot stopped after following (the firmware's STOPPED, or a stop latched by the supervisor), or "
+                "it was not in FOLLOW by %.0f s.\n\n"
+                "The illuminance at failure is the steady illuminance at the feet at the onset.\n\n",
+                c0.maxError_px, c0.maxBad_s, c0.maxDistance_m, c0.acquireDeadline_s);
+  md << crit;
+}
+}  // namespace
+
+void writeTrialsCsv(const ExperimentRun& e) {
+  std::ofstream csv(fs::path(e.outDir) / "trials.csv");
+  csv << "method,trial,seed,ok,failed,reason,fail_t_s,fail_lux,min_lux,censored,min_lux_reached,first_follow_s,dist_err_mean_m,"
+         "dist_err_sd_m,dist_err_rms_m,dist_err_max_abs_m,lp_err_mean_px,follow_frames,stop_reason,latency_mean_ms,simulated_s,wall_s\n";
+  for (const Trial& t : e.trials) {
+    const RunSummary& r = t.out.summary;
+    char b[640];
+    std::snprintf(b, sizeof b, "%s,%d,%llu,%d,%d,%s,%.3f,%.3f,%.3f,%d,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.2f,%llu,%s,%.2f,%.2f,%.2f\n",
+                  methodTag(t.method), t.index, static_cast<unsigned long long>(t.seed), t.out.ok ? 1 : 0, r.failure.failed ? 1 : 0,
+                  platform::sim::failureReasonName(r.failure.reason), r.failure.failT_s, r.failure.failLux, r.minLux, r.censored ? 1 : 0,
+                  r.minLuxReached, r.failure.firstFollow_s, r.distErrMean_m, r.distErrSd_m, r.distErrRms_m, r.distErrMaxAbs_m,
+                  r.lpErrMean_px, static_cast<unsigned long long>(r.followFrames), faultName(r.stopReason), r.latencyMean_ms,
+                  r.simulated_s, t.wall_s);
+    csv << b;
+  }
+}
+
+void writeMinLuxPlot(const ExperimentRun& e) {
+  PlotSpec cmp;
+  cmp.title = "Lowest light at which following still worked";
+  cmp.note = "dots: trials (grey: censored, never failed); black: mean +- sd";
+  cmp.yLabel = "illuminance (lx)";
+  cmp.xLabel = "method";
+  cmp.fixedX = true;
+  cmp.x0 = 0.3;
+  cmp.x1 = 0.7 + static_cast<double>(e.methods.size());
+  cmp.fixedY = true;
+  cmp.y0 = 0.0;
+  cmp.y1 = 30.0;
+  cmp.width_px = 720;
+  cmp.height_px = 480;
+  for (std::size_t mi = 0; mi < e.methods.size(); ++mi) {
+    const track::Method m = e.methods[mi];
+    PlotSeries fail, cens;
+    fail.dots = cens.dots = true;
+    fail.colour = m == track::Method::kRgb ? cv::Scalar(40, 40, 220) : cv::Scalar(200, 90, 30);
+    cens.colour = cv::Scalar(150, 150, 150);
+    const double xm = 1.0 + static_cast<double>(mi);
+    for (const Trial& t : e.trials) {
+      if (t.method != m || !t.out.ok) continue;
+      const double jitter = 0.25 * (static_cast<double>((t.index * 37) % 21) / 20.0 - 0.5);
+      (t.out.summary.censored ? cens : fail).x.push_back(xm + jitter);
+      (t.out.summary.censored ? cens : fail).y.push_back(t.out.summary.minLux);
+    }
+    cmp.series.push_back(fail);
+    cmp.series.push_back(cens);
+    cmp.bars.push_back({xm, e.stats[mi].mean, e.stats[mi].sd, cv::Scalar(0, 0, 0)});
+    cmp.xTickLabels.push_back({xm, m == track::Method::kRgb ? "RGB" : "H'"});
+  }
+  cmp.refs.push_back({2.0, false, "paper H' 2.0 lx", cv::Scalar(200, 90, 30)});
+  cmp.refs.push_back({7.2, false, "paper RGB 7.2 lx", cv::Scalar(40, 40, 220)});
+  (void)savePlot((fs::path(e.outDir) / "min_lux.png").string(), cmp);
+}
+
+void writeResultsMd(const ExperimentRun& e, const std::string& table) {
+  const fs::path rp(e.resultsPath);
+  const std::vector<std::string> overlays = copyImages(e, rp.parent_path() / "results");
+  std::ofstream md(rp);
+  md << "# Results: Table 1 in simulation\n\n"
+        "Regenerate everything on this page (numbers, plots, frames) with one command:\n\n```sh\n"
+     << e.command << "\n```\n\n";
+  char line[512];
+  std::snprintf(line, sizeof line, "This run: %zu trials in %.0f wall seconds with %d jobs on a shared 2-core machine.\n\n",
+                e.trials.size(), e.wall_s, e.jobs);
+  md << line << "## Table 1\n\n" << table << "\n";
+  md << "The minimum illuminance of a trial is the lowest illuminance at the person's feet over the frames in which "
+        "following still worked, i.e. before the onset of the failure; a trial that never failed contributes the "
+        "lowest illuminance it reached (censored: a bound, not a breaking point; the Fig. 7 profile bottoms out at "
+        "1.8 lx). The distance error is the true axle-to-feet distance minus the target (the ground distance of the "
+        "image centre plus half a shoe), over the FOLLOW frames before any failure. Capture → command is the time "
+        "from a frame's exposure start to the first control tick that sent a command decided on it.\n\n"
+        "![minimum illuminance per trial](results/min_lux.png)\n\n";
+  methodSection(md, e);
+  criterionSection(md, e.failure);
+  md << "## One trial of each method (trial 0)\n\n";
+  for (track::Method m : e.methods) {
+    md << "### " << prettyMethod(m) << "\n\n![lux](results/" << methodTag(m) << "_lux.png)\n\n![distance](results/" << methodTag(m)
+       << "_distance.png)\n\n![error](results/" << methodTag(m) << "_error.png)\n\n";
+    for (const std::string& f : overlays)
+      if (f.find(std::string("overlay_") + methodTag(m) + "_") == 0) md << "![" << f << "](results/" << f << ")\n";
+    md << "\n";
+  }
+  md << "Overlay frames: particles of the left (red) and right (blue) foot, the dividing line (yellow), the lowest "
+        "points (green), the true lowest points (white crosses). The frames are brightness-boosted for visibility "
+        "(the display gain is printed in each caption); the firmware saw the unboosted YUYV frame.\n\n"
+        "Per-trial numbers: [results/trials.csv](results/trials.csv); per-frame logs of trial 0: "
+        "results/<method>_run.csv.\n\n## Discussion\n\n";
+  for (std::size_t mi = 0; mi < e.methods.size(); ++mi) {
+    const Stats& s = e.stats[mi];
+    std::snprintf(line, sizeof line,
+                  "- %s: %d of %d trials failed (mean onset %.1f s), %d never failed. Minimum illuminance %.2f ± %.2f lx "
+                  "(paper: %s lx).\n",
+                  prettyMethod(e.methods[mi]), s.failed, s.n, s.failTMean, s.censored, s.mean, s.sd,
+                  e.methods[mi] == track::Method::kRgb ? "7.2 ± 0.4" : "2.0 ± 0.1");
+    md << line;
+  }
+  md << "\nThe analysis of these numbers (mechanisms, what each change did, the limits of the simulation) is "
+        "written by hand in [results-discussion.md](results-discussion.md); re-read it when the numbers change.\n";
+}
+
+}  // namespace ff::tool

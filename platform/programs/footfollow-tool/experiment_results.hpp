@@ -1,0 +1,30 @@
+#pragma once
+// The experiment's outputs: per-trial CSV, the minimum-illuminance plot, and docs/results.md
+// (generated numbers, plots and frames; the hand-written analysis lives beside it in
+// results-discussion.md). Thread: the tool's main thread. Allocates.
+#include <string>
+#include <vector>
+
+#include "experiment_stats.hpp"
+
+namespace ff::tool {
+
+struct ExperimentRun {
+  std::string outDir, resultsPath;
+  std::string command;                    // the command line that regenerates it
+  std::vector<std::string> configFiles;   // the robot's configuration layers used
+  std::vector<std::string> settings;      // --set / shortcut settings, all methods alike
+  std::vector<track::Method> methods;
+  std::vector<Trial> trials;
+  std::vector<Stats> stats;
+  std::uint64_t seed0 = 1;
+  int jobs = 2;
+  double wall_s = 0.0;
+  platform::sim::FailureCriterionConfig failure{};
+};
+
+void writeTrialsCsv(const ExperimentRun& e);
+void writeMinLuxPlot(const ExperimentRun& e);
+void writeResultsMd(const ExperimentRun& e, const std::string& table);
+
+}  // namespace ff::tool

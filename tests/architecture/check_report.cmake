@@ -1,0 +1,18 @@
+# cmake -P script: prints REPORT (written at configure time) and fails unless it holds EXPECT
+# (default 0) VIOLATION lines. EXPECTED lines are printed and do not count.
+cmake_minimum_required(VERSION 3.25)
+if(NOT DEFINED EXPECT)
+  set(EXPECT 0)
+endif()
+file(STRINGS ${REPORT} lines)
+set(count 0)
+foreach(l IN LISTS lines)
+  message(STATUS "${l}")
+  if(l MATCHES "^VIOLATION")
+    math(EXPR count "${count} + 1")
+  endif()
+endforeach()
+message(STATUS "${count} violations (expected ${EXPECT})")
+if(NOT count EQUAL EXPECT)
+  message(FATAL_ERROR "link check failed")
+endif()

@@ -1,0 +1,149 @@
+// The simulated run of the robot's program (FollowStack against the simulated devices, lock-step
+// under a SimClock): byte-identical for a seed, the program's parts all in the loop, bad
+// configuration named, and H' following in bright light.
+#include "footfollow/platform/sim/sim_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+
+#include "footfollow/hal/sim/fake_pioneer.hpp"
+#include "footfollow/hal/sim/world/renderer.hpp"
+
+namespace ff::platform::sim {
+namespace {
+
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ULL;
+  void add(const void* p, std::size_t n) {
+    const auto* b = static_cast<const std::uint8_t*>(p);
+    for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ULL;
+  }
+  template <class T>
+  void val(const T& v) { add(&v, sizeof v); }
+};
+
+SimRunConfig shortRun(std::int64_t seed, double duration_s) {
+  SimRunConfig c;
+  c.program.sim.seed = seed;
+  c.program.sim.duration_s = duration_s;
+  c.program.sim.geometry_block_px = 2;  // faster; the same code path otherwise
+  c.program.sim.start_delay_s = 1.0;
+  c.program.sim.vary = true;
+  return c;
+}
+
+// Hash of everything the run produced: every record field, every frame's bytes, the run's own
+// hash of every command sent, and the bytes on the wire.
+std::uint64_t runHash(const SimRunConfig& c, int* followFrames = nullptr, RunSummary* out = nullptr) {
+  std::string why;
+  auto s = SimRun::create(c, &why);
+  EXPECT_TRUE(s.has_value()) << why;
+  if (!s) return 0;
+  Fnv h;
+  int follow = 0;
+  while (!(*s)->done()) {
+    auto r = (*s)->step();
+    EXPECT_TRUE(r.has_value()) << faultName(r.error());
+    if (!r) return 0;
+    const FrameRecord& k = *r;
+    h.val(k.t_s); h.val(k.luxFeet); h.val(k.sensorLux); h.val(k.state); h.val(k.v_mps); h.val(k.w_radps);
+    h.val(k.vSent_mps); h.val(k.odomX_m); h.val(k.odomY_m); h.val(k.odomTh_rad); h.val(k.trueX_m); h.val(k.trueY_m);
+    h.val(k.distance_m); h.val(k.lpValid); h.val(k.lpError_px); h.val(k.confidence); h.val(k.exposure_ms); h.val(k.gain);
+    h.val(k.latency_ms);
+    const ImageView& f = (*s)->lastFrame().yuyv;
+    for (int y = 0; y < f.height_px; ++y) h.add(f.data + static_cast<std::ptrdiff_t>(y) * f.stride_bytes, static_cast<std::size_t>(f.width_px) * 2);
+    follow += k.state == follow::State::kFollow ? 1 : 0;
+  }
+  const RunSummary sum = (*s)->summary();
+  h.val((*s)->hash());
+  h.val(sum.ticks); h.val(sum.framesToRobot); h.val(sum.bytesToRobot); h.val(sum.bytesFromRobot);
+  if (followFrames != nullptr) *followFrames = follow;
+  if (out != nullptr) *out = sum;
+  return h.h;
+}
+
+TEST(SimRun, SameSeedSameRunByteForByteDifferentSeedDifferentRun) {
+  // 9 s: background, the person walks up, acquisition, following starts (the robot moves).
+  int f1 = 0;
+  RunSummary sum{};
+  const std::uint64_t a = runHash(shortRun(7, 9.0), &f1, &sum);
+  const std::uint64_t b = runHash(shortRun(7, 9.0));
+  const std::uint64_t c = runHash(shortRun(8, 9.0));
+  EXPECT_NE(a, 0u);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  EXPECT_GT(f1, 0) << "the run never reached FOLLOW, so the loop was not closed";
+  // The program's parts were all in the loop: 50 Hz ticks, frames, commands and SIPs on the wire.
+  EXPECT_NEAR(static_cast<double>(sum.ticks), 50.0 * sum.simulated_s, 3.0);
+  EXPECT_NEAR(static_cast<double>(sum.frames), 30.0 * sum.simulated_s, 3.0);
+  EXPECT_GT(sum.framesToRobot, sum.ticks / 2);
+  EXPECT_GT(sum.bytesFromRobot, 0u);
+  // A frame's command leaves at the next 20 ms tick: capture -> command within exposure + tick.
+  EXPECT_GT(sum.latencyMean_ms, 0.0);
+  EXPECT_LE(sum.latencyMax_ms, 33.4 + 20.0 + 0.1);
+}
+
+TEST(SimRun, BadConfigurationIsNamed) {
+  SimRunConfig c = shortRun(1, 1.0);
+  c.program.sim.light_profile = "dark";
+  std::string why;
+  auto s = SimRun::create(c, &why);
+  ASSERT_FALSE(s.has_value());
+  EXPECT_NE(why.find("sim.light_profile"), std::string::npos) << why;
+}
+
+TEST(SimRun, SupervisorStopsTheSimulatedRobotLikeTheRealOne) {
+  // The fake Pioneer's e-stop is seen by the program's supervisor through the SIPs: a latched
+  // kEStop and zero commands from then on, as on the robot.
+  SimRunConfig c = shortRun(3, 4.0);
+  std::string why;
+  auto s = SimRun::create(c, &why);
+  ASSERT_TRUE(s.has_value()) << why;
+  bool stopped = false;
+  while (!(*s)->done()) {
+    auto r = (*s)->step();
+    ASSERT_TRUE(r.has_value());
+    if (r->t_s > 2.0 && !stopped) {
+      (*s)->fake().withRobot([](hal::sim::FakePioneerRobot& rb) { rb.setEStop(true); });
+      stopped = true;
+    }
+    if (r->t_s > 2.6) {
+      EXPECT_EQ(r->stopReason, Fault::kEStop) << r->t_s;
+      EXPECT_EQ(r->vSent_mps, 0.0f);
+    }
+  }
+  EXPECT_EQ((*s)->summary().stopReason, Fault::kEStop);
+}
+
+// In constant bright light H' follows the person through acquisition, the turn and the walk-off:
+// no failure, and the robot drives after the person.
+TEST(SimRun, HprimeFollowsInBrightLight) {
+  SimRunConfig c = shortRun(3, 20.0);
+  c.program.sim.light_profile = "constant";  // 27.4 lx everywhere
+  std::string why;
+  auto s = SimRun::create(c, &why);
+  ASSERT_TRUE(s.has_value()) << why;
+  double maxDist = 0.0, startX = 0.0;
+  bool first = true;
+  while (!(*s)->done()) {
+    auto r = (*s)->step();
+    ASSERT_TRUE(r.has_value());
+    if (r->state == follow::State::kFollow) {
+      if (first) startX = r->trueX_m;
+      first = false;
+      if (r->distance_m > maxDist) maxDist = r->distance_m;
+    }
+  }
+  const RunSummary sum = (*s)->summary();
+  EXPECT_GE(sum.failure.firstFollow_s, 0.0);
+  EXPECT_FALSE(sum.failure.failed) << failureReasonName(sum.failure.reason) << " at " << sum.failure.failT_s << " s";
+  EXPECT_EQ(sum.stopReason, Fault::kNone) << faultName(sum.stopReason);
+  EXPECT_LT(maxDist, c.failure.maxDistance_m);
+  EXPECT_GT(sum.followFrames, 100u);
+  EXPECT_GT((*s)->fake().truth().x_m - startX, 2.0) << "the robot did not drive after the person";
+}
+
+}  // namespace
+}  // namespace ff::platform::sim
