@@ -25,6 +25,8 @@ function(ff_add_test_dir)
   add_executable(${T_NAME} ${srcs})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest_main GTest::gmock footfollow::flags Threads::Threads)
   target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  # The repository root, for tests that read the project's own files (configs, docs).
+  target_compile_definitions(${T_NAME} PRIVATE FF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Test discovery runs the binary, which needs the emulator when cross-compiling; list at test time.
   gtest_discover_tests(${T_NAME} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 120
                        PROPERTIES LABELS "${T_LABELS}" TIMEOUT 900)

@@ -18,10 +18,7 @@
 namespace ff::platform {
 namespace {
 
-std::string sourceDir() {
-  std::string f = __FILE__;
-  return f.substr(0, f.rfind("/tests/platform/"));
-}
+std::string sourceDir() { return FF_SOURCE_DIR; }
 
 std::string text(double v, KeyType t) {
   char buf[64];

@@ -20,11 +20,8 @@ std::string keyOf(std::string_view text) {
   return r ? std::string() : r.error().key;
 }
 
-// The repository root, from this file's path (tests/platform/config_test.cpp).
-std::string sourceDir() {
-  std::string f = __FILE__;
-  return f.substr(0, f.rfind("/tests/platform/"));
-}
+// The repository root (a compile definition of the test build).
+std::string sourceDir() { return FF_SOURCE_DIR; }
 
 TEST(Config, EmptyFileGivesTheStructDefaults) {
   auto r = parseConfig("", "t.toml");

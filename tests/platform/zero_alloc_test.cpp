@@ -157,7 +157,7 @@ TEST(ZeroAlloc, TenThousandLoopIterationsWithAllFakes) {
 
   constexpr int kIterations = 10'000;
   long allocs = 0;
-  std::uint64_t popped = 0;
+  std::uint64_t popped = 0, frame_rows = 0;
   std::int64_t next_frame = clock.now_ns();
   Fault reason = Fault::kNone;
   {
@@ -171,13 +171,17 @@ TEST(ZeroAlloc, TenThousandLoopIterationsWithAllFakes) {
       if (i % 5 == 0) light_worker.once();
       const TickReport r = loop.tick();
       reason = r.reason;
-      while (ring->pop(rec)) ++popped;
+      while (ring->pop(rec)) (rec.kind == LogKind::kFrame ? frame_rows : popped) += 1;
     }
     allocs = c.count();
   }
   EXPECT_EQ(reason, Fault::kNone) << faultName(reason);
   EXPECT_EQ(loop.ticks(), static_cast<std::uint32_t>(kIterations));
+  // One row per tick, and one kFrame row per firmware output a tick consumed (each frame here
+  // but possibly the last, which no tick has read yet).
   EXPECT_EQ(popped, static_cast<std::uint64_t>(kIterations));
+  EXPECT_GE(frame_rows + 1, frames.frames());
+  EXPECT_LE(frame_rows, frames.frames());
   EXPECT_EQ(link->nonZeroSendsAfter(0), kIterations);
   EXPECT_EQ(perf_tick->snapshot().count, static_cast<std::uint64_t>(kIterations));
   EXPECT_GT(frames.frames(), 3000u);

@@ -22,12 +22,11 @@ Devices::~Devices() {
 bool Devices::build(const platform::Config& c, std::string* why) {
   const bool sim_camera = c.camera.backend == "sim";
   const bool sim_base = c.motor.transport == "sim" || (c.motor.transport == "can" && c.sim.enabled);
-  if (sim_camera && !sim_base)
-    return no(why, "camera.backend = \"sim\" renders from the simulated base: it needs motor.transport = \"sim\" "
-                   "(or \"can\" with sim.enabled = true)");
-  if (c.light.backend == "sim" && !sim_base) return no(why, "light.backend = \"sim\" needs a simulated base (motor.transport = \"sim\")");
   if (sim_camera || sim_base || c.light.backend == "sim") offset_.emplace(real_, real_.now_ns());
-  return buildLink(c, why) && buildCamera(c, why) && buildLight(c, why);
+  if (!buildLink(c, why)) return false;
+  // A real base with the simulated camera or light: a robot on a bench, the world seen from its start pose.
+  if (!pose_) pose_ = std::make_unique<platform::sim::FixedPose>(hal::world::Pose2{});
+  return buildCamera(c, why) && buildLight(c, why);
 }
 
 bool Devices::buildLink(const platform::Config& c, std::string* why) {

@@ -5,7 +5,9 @@
 //                    sim (ArcosLink over a pty to the fake Pioneer); with sim.enabled, "can"
 //                    talks to fake CiA 402 drives over a socketpair
 //   light.backend    iio (IioLightSensor) | sim (the world's light meter) | none
-// With any simulated device the program's clock is time since start (the world's t = 0).
+// With any simulated device the program's clock is time since start (the world's t = 0). The
+// simulated camera and light sensor sit on the simulated base; with a real base they see the
+// world from its start pose (a robot on a bench).
 // build() only constructs (and starts the fakes' threads); the program opens the devices.
 // Thread: the main thread. Allocation: build() only.
 #include <memory>

@@ -35,6 +35,16 @@ class FakePioneerPose final : public hal::world::PoseSource {
   const hal::sim::FakePioneer& fake_;
 };
 
+// A base that stays where it is (a real robot on a bench, seen by the simulated camera).
+class FixedPose final : public hal::world::PoseSource {
+ public:
+  explicit FixedPose(const hal::world::Pose2& p) noexcept : p_(p) {}
+  [[nodiscard]] hal::world::Pose2 robotPose(std::int64_t) const override { return p_; }
+
+ private:
+  hal::world::Pose2 p_;
+};
+
 // Dead reckoning from the fake CiA 402 drives' position counters (they have no pose of their own).
 class DrivesPose final : public hal::world::PoseSource {
  public:
