@@ -328,6 +328,70 @@ Kinematics kinematics(const FeetSequenceConfig& c, double t) noexcept {
   return k;
 }
 
+// Ray-test geometry of both feet at one instant.
+void footGeoms(const Kinematics& k, FootGeom g[2]) noexcept {
+  for (int i = 0; i < 2; ++i) {
+    g[i].p = k.foot[i];
+    g[i].cs = dm::cos(k.foot[i].psi_rad);
+    g[i].sn = dm::sin(k.foot[i].psi_rad);
+    g[i].legX = k.foot[i].x_m - kLegBack_m * g[i].sn;
+    g[i].legZ = k.foot[i].z_m - kLegBack_m * g[i].cs;
+  }
+}
+
+// Reflectance (RGB, linear) of the shoe or trouser pixel (x, y) that a ray hit.
+void personReflectance(const Hit& hit, int x, int y, std::uint64_t seed, double refl[3]) noexcept {
+  const double* base = hit.shoe ? kShoe : kTrouser;
+  const double fabric = hit.shoe ? 1.0 : 0.93 + 0.14 * hash01(x / 2, y / 3, seed + 41);
+  for (int c = 0; c < 3; ++c) refl[c] = base[c] * hit.shade * fabric;
+}
+
+// The camera's response for one frame: auto gain up to gain_max, shot and read noise.
+struct Response {
+  double ePerRefl;  // electrons per unit reflectance and illumination factor
+  double toLin;     // electrons -> linear [0, 1]
+  double rn2;       // read noise variance (e^2)
+};
+
+[[nodiscard]] Response responseAt(const FeetSequenceConfig& c, double lux) noexcept {
+  const double gain = clampd(c.auto_gain_target_lx / lux, 1.0, c.gain_max);
+  return Response{lux * c.electrons_per_lux, gain / c.full_scale_e, c.read_noise_e * c.read_noise_e};
+}
+
+// One pixel through the camera (channels R, G, B; noise drawn in that order), written as B, G, R.
+void exposePixel(const double refl[3], double illum, const Response& r, ff::Pcg32& rng, const std::uint8_t* toneLut,
+                 std::uint8_t* bgr) noexcept {
+  for (int c = 0; c < 3; ++c) {
+    const double e = refl[c] * illum * r.ePerRefl;
+    const double en = e + dm::sqrt(e + r.rn2) * static_cast<double>(ff::normal(rng));
+    const double lin = clampd(en * r.toLin, 0.0, 1.0);
+    const auto idx = static_cast<int>(lin * kToneSteps + 0.5);
+    bgr[2 - c] = toneLut[idx];
+  }
+}
+
+// Truth bookkeeping: per foot, per row, shoe pixel count and column sum.
+using RowTally = std::array<std::array<std::int32_t, 1080>, 2>;
+
+// The true lowest point of each visible shoe: its lowest row, and the mean column of the shoe
+// pixels in the kTruthRows rows up from it.
+void lowestPoints(const RowTally& rowN, const RowTally& rowSum, int height_px, FeetTruth& truth) noexcept {
+  PointPx* pts[2] = {&truth.left, &truth.right};
+  bool* vis[2] = {&truth.left_visible, &truth.right_visible};
+  for (int i = 0; i < 2; ++i) {
+    int lowest = -1;
+    for (int y = height_px - 1; y >= 0; --y) {
+      if (rowN[i][y] > 0) { lowest = y; break; }
+    }
+    if (lowest < 0) continue;
+    std::int64_t n = 0, sum = 0;
+    for (int y = lowest; y > lowest - kTruthRows && y >= 0; --y) { n += rowN[i][y]; sum += rowSum[i][y]; }
+    *vis[i] = true;
+    pts[i]->x_px = static_cast<float>(static_cast<double>(sum) / static_cast<double>(n) + 0.5);
+    pts[i]->y_px = static_cast<float>(lowest + 0.5);
+  }
+}
+
 }  // namespace
 
 Result<FeetTruth> FeetSequence::render(int frame, const FeetFrameOut& out) const {
@@ -343,24 +407,11 @@ Result<FeetTruth> FeetSequence::render(int frame, const FeetFrameOut& out) const
   truth.illuminance_lx = illuminance_lx(truth.t_s);
   const Kinematics k = kinematics(cfg_, truth.t_s);
   FootGeom g[2];
-  for (int i = 0; i < 2; ++i) {
-    g[i].p = k.foot[i];
-    g[i].cs = dm::cos(k.foot[i].psi_rad);
-    g[i].sn = dm::sin(k.foot[i].psi_rad);
-    g[i].legX = k.foot[i].x_m - kLegBack_m * g[i].sn;
-    g[i].legZ = k.foot[i].z_m - kLegBack_m * g[i].cs;
-  }
-
-  const double lux = truth.illuminance_lx;
-  const double gain = clampd(cfg_.auto_gain_target_lx / lux, 1.0, cfg_.gain_max);
-  const double ePerRefl = lux * cfg_.electrons_per_lux;
-  const double toLin = gain / cfg_.full_scale_e;
-  const double rn2 = cfg_.read_noise_e * cfg_.read_noise_e;
+  footGeoms(k, g);
+  const Response resp = responseAt(cfg_, truth.illuminance_lx);
   const double h = cfg_.camera_height_m;
   ff::Pcg32 rng(cfg_.seed, 0x5eed0000ULL + static_cast<std::uint64_t>(frame));
-
-  // Truth bookkeeping: per foot, per row, shoe pixel count and column sum.
-  std::array<std::array<std::int32_t, 1080>, 2> rowN{}, rowSum{};
+  RowTally rowN{}, rowSum{};
   bool present = false;
 
   for (int y = 0; y < hgt; ++y) {
@@ -376,39 +427,17 @@ Result<FeetTruth> FeetSequence::render(int frame, const FeetFrameOut& out) const
       }
       if (hit.foot >= 0) {
         present = true;
-        const double* base = hit.shoe ? kShoe : kTrouser;
-        const double fabric = hit.shoe ? 1.0 : 0.93 + 0.14 * hash01(x / 2, y / 3, cfg_.seed + 41);
-        for (int c = 0; c < 3; ++c) refl[c] = base[c] * hit.shade * fabric;
+        personReflectance(hit, x, y, cfg_.seed, refl);
         if (hit.shoe) { ++rowN[hit.foot][y]; rowSum[hit.foot][y] += x; }
       } else if (k.present && p.floor) {
         illum *= shadowFactor(g[0], p.gx, p.gz, cfg_.shadow_strength, cfg_.shadow_soft_m) *
                  shadowFactor(g[1], p.gx, p.gz, cfg_.shadow_strength, cfg_.shadow_soft_m);
       }
-      // Camera response per channel (R, G, B), written as B, G, R.
-      for (int c = 0; c < 3; ++c) {
-        const double e = refl[c] * illum * ePerRefl;
-        const double en = e + dm::sqrt(e + rn2) * static_cast<double>(ff::normal(rng));
-        const double lin = clampd(en * toLin, 0.0, 1.0);
-        const auto idx = static_cast<int>(lin * kToneSteps + 0.5);
-        dst[x * 3 + (2 - c)] = toneLut_[idx];
-      }
+      exposePixel(refl, illum, resp, rng, toneLut_.data(), dst + x * 3);
     }
   }
   truth.person_present = present;
-  PointPx* pts[2] = {&truth.left, &truth.right};
-  bool* vis[2] = {&truth.left_visible, &truth.right_visible};
-  for (int i = 0; i < 2; ++i) {
-    int lowest = -1;
-    for (int y = hgt - 1; y >= 0; --y) {
-      if (rowN[i][y] > 0) { lowest = y; break; }
-    }
-    if (lowest < 0) continue;
-    std::int64_t n = 0, sum = 0;
-    for (int y = lowest; y > lowest - kTruthRows && y >= 0; --y) { n += rowN[i][y]; sum += rowSum[i][y]; }
-    *vis[i] = true;
-    pts[i]->x_px = static_cast<float>(static_cast<double>(sum) / static_cast<double>(n) + 0.5);
-    pts[i]->y_px = static_cast<float>(lowest + 0.5);
-  }
+  lowestPoints(rowN, rowSum, hgt, truth);
   if (!out.yuyv.empty()) bgrToYuyvBt601(out.bgr.data(), w * 3, out.yuyv.data(), w * 2, w, hgt);
   return truth;
 }

@@ -15,12 +15,13 @@ ControlLoop::ControlLoop(const ControlLoopWiring& w, const SupervisorConfig& cfg
 }
 
 Status ControlLoop::begin() {
+  motors_disabled_ = false;
+  Status s = w_.link->enableMotors(true);  // may take a few ms (CiA 402: the enable sequence)
+  if (!s) link_error_ = true;
+  // The schedule starts once the motors are enabled, so the first deadline is not already late.
   t_start_ns_ = w_.clock->now_ns();
   next_ns_ = t_start_ns_ + sup_.config().tick_period_ns;
   t_last_status_ns_ = t_start_ns_;
-  motors_disabled_ = false;
-  Status s = w_.link->enableMotors(true);
-  if (!s) link_error_ = true;
   return s;
 }
 

@@ -33,7 +33,9 @@ Status FrameWorker::once() noexcept {
 
 bool FrameWorker::start(const RtSettings& rt) {
   quit_ = false;
-  return thread_.start(rt, [this] {
+  RtSettings named = rt;
+  named.name = "ff-vision";
+  return thread_.start(named, [this] {
     while (!quit_.load(std::memory_order_acquire)) (void)once();
   });
 }

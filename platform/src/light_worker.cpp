@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "footfollow/platform/rt_thread.hpp"
+
 namespace ff::platform {
 
 void LightWorker::once() noexcept {
@@ -19,6 +21,7 @@ void LightWorker::once() noexcept {
 void LightWorker::start() {
   quit_ = false;
   thread_ = std::thread([this] {
+    nameCurrentThread("ff-light");
     std::int64_t next = clock_.now_ns();
     while (!quit_.load(std::memory_order_acquire)) {
       once();

@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "footfollow/platform/rt_thread.hpp"
+
 namespace ff::platform {
 
 Status LoggerThread::start(LogRing& ring, const char* path, int poll_ms) {
@@ -13,6 +15,7 @@ Status LoggerThread::start(LogRing& ring, const char* path, int poll_ms) {
   quit_ = false;
   writeCsvHeader(file_);
   thread_ = std::thread([this] {
+    nameCurrentThread("ff-log");
     while (!quit_.load(std::memory_order_acquire)) {
       drain();
       std::fflush(file_);

@@ -28,6 +28,12 @@ __attribute__((noinline)) void prefaultStack(std::size_t bytes) noexcept {
 
 }  // namespace
 
+void nameCurrentThread(const char* name) noexcept {
+  char buf[16] = {};  // the kernel's limit: 15 characters and the terminator
+  std::strncpy(buf, name, sizeof buf - 1);
+  (void)::pthread_setname_np(::pthread_self(), buf);
+}
+
 RtReport makeCurrentThreadRealtime(const RtSettings& s) noexcept {
   RtReport r;
   if (s.lock_memory) {
@@ -88,6 +94,7 @@ bool RtThread::start(const RtSettings& s, std::function<void()> body) {
 
 void* RtThread::trampoline(void* self) {
   auto* t = static_cast<RtThread*>(self);
+  if (t->settings_.name != nullptr) nameCurrentThread(t->settings_.name);
   RtReport r = makeCurrentThreadRealtime(t->settings_);
   ::pthread_mutex_lock(&t->mutex_);
   t->report_ = r;

@@ -7,9 +7,6 @@
 #   architecture.hal_sim_links      ff_hal_sim links (transitively) no firmware module above core
 #                                   and not ff_hal_linux
 #   architecture.*_selftest         each check fails on planted violations (fixtures/)
-# While hal/sim/closed_loop exists (it is being removed), its files and the link edges it needs
-# are reported as "EXPECTED (pending removal)" and do not fail; once it is gone, the same tests
-# are strict with no change here.
 add_executable(ff_include_check include_check.cpp)
 target_link_libraries(ff_include_check PRIVATE footfollow::flags)
 
@@ -36,19 +33,10 @@ set(ff_sim_forbid
   --forbid "firmware module above core=^\"footfollow/(colour|camera|track|control|follow)/"
   --forbid "hal/linux=^\"footfollow/hal/linux/")
 set(ff_sim_scan --scan hal/sim hal/include/footfollow/hal/sim --include-root hal/include firmware/include --transitive)
-set(ff_sim_pending)
-foreach(d hal/sim/closed_loop hal/include/footfollow/hal/sim/closed_loop)
-  if(IS_DIRECTORY ${root}/${d})
-    list(APPEND ff_sim_pending ${d})
-  endif()
-endforeach()
-if(ff_sim_pending)
-  list(PREPEND ff_sim_pending --pending)
-endif()
 add_test(NAME architecture.hal_sim_includes
-         COMMAND ff_include_check --root ${root} ${ff_sim_scan} ${ff_sim_forbid} ${ff_sim_pending})
+         COMMAND ff_include_check --root ${root} ${ff_sim_scan} ${ff_sim_forbid})
 add_test(NAME architecture.hal_sim_includes_selftest
-         COMMAND ff_include_check --root ${fixtures} ${ff_sim_scan} ${ff_sim_forbid} --pending hal/sim/pending --expect 2)
+         COMMAND ff_include_check --root ${fixtures} ${ff_sim_scan} ${ff_sim_forbid} --expect 2)
 
 # Symbols: every firmware module's archive, with the named exceptions of check_symbols.cmake.
 get_target_property(ff_fw_libs ff_firmware INTERFACE_LINK_LIBRARIES)
@@ -98,8 +86,8 @@ function(ff_arch_walk_links t chain forbidden out_var)
   endforeach()
   set(${out_var} ${found} PARENT_SCOPE)
 endfunction()
-# Writes the report of root's forbidden links; tag is VIOLATION or an EXPECTED note.
-function(ff_arch_link_report root tag file)
+# Writes one "VIOLATION: links <chain>" line per forbidden target root reaches.
+function(ff_arch_link_report root file)
   set_property(GLOBAL PROPERTY ff_arch_seen "")
   set(edges)
   if(TARGET ${root})
@@ -107,15 +95,11 @@ function(ff_arch_link_report root tag file)
   endif()
   set(report "")
   foreach(e ${edges})
-    string(APPEND report "${tag}: links ${e}\n")
+    string(APPEND report "VIOLATION: links ${e}\n")
   endforeach()
   file(WRITE ${file} "${report}")
 endfunction()
-set(tag VIOLATION)
-if(ff_sim_pending)
-  set(tag "EXPECTED (pending removal of hal/sim/closed_loop, its only user)")
-endif()
-ff_arch_link_report(ff_hal_sim "${tag}" ${CMAKE_CURRENT_BINARY_DIR}/hal_sim_links.txt)
+ff_arch_link_report(ff_hal_sim ${CMAKE_CURRENT_BINARY_DIR}/hal_sim_links.txt)
 add_test(NAME architecture.hal_sim_links
          COMMAND ${CMAKE_COMMAND} -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/hal_sim_links.txt
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_report.cmake)
@@ -125,7 +109,7 @@ add_library(ff_arch_fixture_mid INTERFACE)
 target_link_libraries(ff_arch_fixture_mid INTERFACE footfollow::fw_track)
 add_library(ff_arch_fixture_sim INTERFACE)
 target_link_libraries(ff_arch_fixture_sim INTERFACE $<BUILD_INTERFACE:ff_arch_fixture_mid> footfollow::fw_core)
-ff_arch_link_report(ff_arch_fixture_sim VIOLATION ${CMAKE_CURRENT_BINARY_DIR}/fixture_links.txt)
+ff_arch_link_report(ff_arch_fixture_sim ${CMAKE_CURRENT_BINARY_DIR}/fixture_links.txt)
 add_test(NAME architecture.hal_sim_links_selftest
          COMMAND ${CMAKE_COMMAND} -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/fixture_links.txt -DEXPECT=1
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_report.cmake)

@@ -1,5 +1,5 @@
 # cmake -P script: prints REPORT (written at configure time) and fails unless it holds EXPECT
-# (default 0) VIOLATION lines. EXPECTED lines are printed and do not count.
+# (default 0) VIOLATION lines.
 cmake_minimum_required(VERSION 3.25)
 if(NOT DEFINED EXPECT)
   set(EXPECT 0)

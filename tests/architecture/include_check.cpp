@@ -1,14 +1,13 @@
 // ff_include_check: fails when a source file includes something its layer must not see.
 //
 //   ff_include_check --root DIR --scan REL... --forbid NAME=REGEX... [--include-root REL...]
-//                    [--transitive] [--pending REL...] [--expect N]
+//                    [--transitive] [--expect N]
 //
 // Every *.hpp/*.cpp/*.h under the --scan folders (relative to --root) is read; each #include
 // spelling (with its <> or "") is matched against the --forbid rules (ECMAScript regex, searched).
 // --transitive: quoted includes found next to the including file or under an --include-root are
 // followed, so a header that pulls in a forbidden one is caught with the chain that leads there.
-// Files under a --pending folder are reported as EXPECTED and do not fail (a removal in
-// progress). Prints one line per violation (file:line chain); exit 0 iff the count is --expect
+// Prints one line per violation (file:line chain); exit 0 iff the count is --expect
 // (default 0). Host tool for ctest; not part of any product.
 #include <cstdio>
 #include <filesystem>
@@ -29,7 +28,7 @@ struct Rule {
 
 struct Options {
   fs::path root;
-  std::vector<std::string> scan, include_roots, pending;
+  std::vector<std::string> scan, include_roots;
   std::vector<Rule> rules;
   bool transitive = false;
   long expect = 0;
@@ -63,14 +62,13 @@ class Checker {
  public:
   explicit Checker(const Options& o) : o_(o) {}
 
-  // Checks one scanned file; returns the violations that count.
+  // Checks one scanned file; returns its violations.
   long check(const fs::path& file) {
-    const bool pending = isPending(file);
     std::vector<std::string> found;
     std::set<fs::path> seen{file};
     walk(file, rel(file), seen, found);
-    for (const auto& f : found) std::printf("%s%s\n", pending ? "EXPECTED (pending removal): " : "", f.c_str());
-    return pending ? 0 : static_cast<long>(found.size());
+    for (const auto& f : found) std::printf("%s\n", f.c_str());
+    return static_cast<long>(found.size());
   }
 
  private:
@@ -101,14 +99,6 @@ class Checker {
     return {};
   }
 
-  [[nodiscard]] bool isPending(const fs::path& file) const {
-    const std::string r = rel(file);
-    for (const auto& p : o_.pending) {
-      if (r.rfind(p + "/", 0) == 0) return true;
-    }
-    return false;
-  }
-
   [[nodiscard]] std::string rel(const fs::path& p) const { return fs::relative(p, o_.root).generic_string(); }
 
   const Options& o_;
@@ -127,7 +117,6 @@ bool parse(int argc, char** argv, Options& o) {
     }
     if (a == "--scan") { list = &o.scan; continue; }
     if (a == "--include-root") { list = &o.include_roots; continue; }
-    if (a == "--pending") { list = &o.pending; continue; }
     if (a == "--forbid") { list = nullptr; o.rules.push_back({}); continue; }
     if (list != nullptr) { list->push_back(a); continue; }
     if (!o.rules.empty() && o.rules.back().name.empty()) {
@@ -149,7 +138,7 @@ int main(int argc, char** argv) {
   Options o;
   if (!parse(argc, argv, o)) {
     std::fprintf(stderr, "usage: ff_include_check --root DIR --scan REL... --forbid NAME=REGEX... "
-                         "[--include-root REL...] [--transitive] [--pending REL...] [--expect N]\n");
+                         "[--include-root REL...] [--transitive] [--expect N]\n");
     return 2;
   }
   Checker checker(o);

@@ -164,11 +164,11 @@ TEST(Config, MissingFile) {
 
 TEST(Config, ExampleFilesLoad) {
   const std::string dir = sourceDir() + "/platform/config/";
-  for (const char* f : {"robot.toml", "sim.toml"}) {
+  for (const char* f : {"robot.toml", "sim-robot.toml"}) {
     auto r = loadConfig(dir + f);
     EXPECT_TRUE(r.has_value()) << f << ": " << (r ? "" : r.error().message);
   }
-  auto sim = loadConfig(dir + "sim.toml");
+  auto sim = loadConfig(dir + "sim-robot.toml");
   ASSERT_TRUE(sim.has_value());
   EXPECT_TRUE(sim->sim.enabled);
 }

@@ -50,6 +50,7 @@ TEST_F(SupervisorTest, EachConditionStopsInTheSameTick) {
       {"overrun", [](TickInputs& i) { i.last_step_ns = 41 * kMs; }, Fault::kOverrun},
       {"light failed", [](TickInputs& i) { i.light_failed = true; }, Fault::kLightSensor},
       {"light silent", [](TickInputs& i) { i.t_last_light_ns = i.t_wake_ns - 1001 * kMs; }, Fault::kLightSensor},
+      {"internal error", [](TickInputs& i) { i.internal_errors = 0x4u; }, Fault::kInternal},
       {"target lost", [](TickInputs& i) { i.mode = FollowMode::kLost; }, Fault::kTrackLost},
       {"firmware stop", [](TickInputs& i) { i.mode = FollowMode::kStopped; i.firmware_fault = Fault::kLowBattery; },
        Fault::kLowBattery},
@@ -128,6 +129,32 @@ TEST_F(SupervisorTest, RearmRules) {
   EXPECT_TRUE(sup_.rearm(true).has_value());
   EXPECT_FALSE(sup_.stopped());
   EXPECT_EQ(sup_.evaluate(ok(5)), Fault::kNone);
+}
+
+TEST_F(SupervisorTest, InternalErrorsLatchAndBlockRearmWhileSet) {
+  for (int k = 1; k <= 3; ++k) ASSERT_EQ(sup_.evaluate(ok(k)), Fault::kNone);
+  // A "cannot happen" bit in the firmware output (sticky there): stop in the same tick.
+  for (int k = 4; k < 50; ++k) {
+    TickInputs in = ok(k);
+    in.internal_errors = 0x1u;
+    ASSERT_EQ(sup_.evaluate(in), Fault::kInternal) << k;
+    ASSERT_EQ(sup_.lastCondition(), Fault::kInternal) << k;
+    const auto r = sup_.rearm(true);
+    ASSERT_FALSE(r.has_value()) << "re-arm accepted with internal errors set, tick " << k;
+    EXPECT_EQ(r.error(), Fault::kInternal);
+    ASSERT_TRUE(sup_.stopped());
+  }
+  // Any bit counts, and it outranks a lost target.
+  TickInputs hi = ok(50);
+  hi.internal_errors = 0x80000000u;
+  hi.mode = FollowMode::kLost;
+  EXPECT_EQ(sup_.check(hi), Fault::kInternal);
+  EXPECT_FALSE(sup_.rearm(true).has_value());
+  EXPECT_EQ(sup_.reason(), Fault::kInternal);
+  // Only once the bits are gone (a re-initialised firmware) is the re-arm accepted.
+  EXPECT_EQ(sup_.evaluate(ok(51)), Fault::kInternal);  // the latch holds by itself
+  EXPECT_TRUE(sup_.rearm(true).has_value());
+  EXPECT_EQ(sup_.evaluate(ok(52)), Fault::kNone);
 }
 
 TEST_F(SupervisorTest, ShutdownIsFinal) {

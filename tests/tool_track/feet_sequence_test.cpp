@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 namespace ff::hal::sim {
@@ -153,6 +154,49 @@ TEST(FeetSequence, RejectsBadConfigAndBuffers) {
   EXPECT_EQ(s->render(90, {bgr, {}}).error(), Fault::kBadArgument);
   EXPECT_EQ(s->render(-1, {bgr, {}}).error(), Fault::kBadArgument);
   EXPECT_TRUE(s->render(0, {bgr, {}}).has_value());
+}
+
+// Recorded frames: the sequence's pixels and truth for fixed frames must not change by accident
+// (a refactor that changes float order shows here). If the model changes on purpose, update the
+// hashes (the failure message prints the new ones).
+std::uint64_t fnv1a(std::uint64_t h, const void* p, std::size_t n) {
+  const auto* b = static_cast<const std::uint8_t*>(p);
+  for (std::size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 0x100000001B3ULL;
+  return h;
+}
+
+std::uint64_t hashFrames(const FeetSequence& s, std::initializer_list<int> frames) {
+  std::uint64_t h = 0xCBF29CE484222325ULL;
+  for (int i : frames) {
+    const Frame f = render(s, i);
+    h = fnv1a(h, f.bgr.data(), f.bgr.size());
+    h = fnv1a(h, f.yuyv.data(), f.yuyv.size());
+    const FeetTruth& t = f.truth;
+    const double d[] = {t.t_s, t.illuminance_lx, t.left.x_px, t.left.y_px, t.right.x_px, t.right.y_px};
+    h = fnv1a(h, d, sizeof d);
+    const int flags = t.frame * 8 + (t.left_visible ? 4 : 0) + (t.right_visible ? 2 : 0) + (t.person_present ? 1 : 0);
+    h = fnv1a(h, &flags, sizeof flags);
+  }
+  return h;
+}
+
+TEST(FeetSequence, FramesMatchTheRecordedHashes) {
+  auto c = small();
+  auto a = FeetSequence::create(c);
+  c.seed = 5;
+  c.shadow_strength = 0.0;
+  c.cadence_spm = 120.0;
+  c.distance_m = 1.3;
+  c.stand_distance_m = 0.9;
+  c.step_length_m = 0.7;
+  c.lux_start = 40.0;
+  c.lux_end = 4.0;
+  auto b = FeetSequence::create(c);
+  ASSERT_TRUE(a && b);
+  const std::uint64_t ha = hashFrames(*a, {0, 9, 12, 20, 31, 45, 58, 70, 89});
+  const std::uint64_t hb = hashFrames(*b, {3, 15, 27, 50, 88});
+  EXPECT_EQ(ha, 0x41284f9a093cb3d4ULL) << "now 0x" << std::hex << ha;
+  EXPECT_EQ(hb, 0x0b3c707566e661e0ULL) << "now 0x" << std::hex << hb;
 }
 
 TEST(BgrToYuyv, Bt601LimitedRangeKnownValues) {

@@ -30,7 +30,8 @@ Status FirmwareStep::init(const FirmwareConfig& cfg) noexcept {
   cfg_ = cfg;
   loop_.emplace(*loop);
   plan_ = StepResult{};
-  have_box_ = have_seen_ = have_t_ = false;
+  dt_ = StepDt{};
+  have_box_ = have_seen_ = false;
   return {};
 }
 
@@ -41,12 +42,8 @@ FirmwareOutput FirmwareStep::step(const ImageView& frame, std::int64_t t_ns, con
     out.vision_fault = Fault::kBadArgument;
     return out;
   }
-  float dt_s = 0.0f;
-  if (have_t_ && t_ns > last_t_ns_) dt_s = static_cast<float>(static_cast<double>(t_ns - last_t_ns_) * 1e-9);
-  if (!have_t_ || t_ns >= last_t_ns_) {
-    last_t_ns_ = t_ns;
-    have_t_ = true;
-  }
+  // Once per step: the tracker (float) and the limiter (double) see the same time step.
+  const double dt_s = dt_.next(t_ns);
 
   LoopInputs in;
   in.base = base;
@@ -71,7 +68,7 @@ FirmwareOutput FirmwareStep::step(const ImageView& frame, std::int64_t t_ns, con
       }
     }
   } else if (plan_.run_tracker && tracker_.learned()) {
-    auto o = tracker_.step(frame, dt_s);
+    auto o = tracker_.step(frame, static_cast<float>(dt_s));
     if (!o) {
       out.vision_fault = o.error();
     } else {
@@ -86,7 +83,7 @@ FirmwareOutput FirmwareStep::step(const ImageView& frame, std::int64_t t_ns, con
   }
   v.background_ready = tracker_.backgroundReady();
 
-  LoopOutput lo = loop_->step(in, t_ns);
+  LoopOutput lo = loop_->step(in, t_ns, dt_s);
   if (lo.machine.motion == Motion::kServo && lo.record.ibvs_fault == Fault::kNone) {
     last_seen_ = in.s_px;
     have_seen_ = true;

@@ -18,7 +18,7 @@ Result<FollowLoop> FollowLoop::create(const FollowLoopConfig& cfg) noexcept {
   return FollowLoop(*ibvs, *lim, *sm, cfg.search_w_radps);
 }
 
-LoopOutput FollowLoop::step(const LoopInputs& in, std::int64_t t_ns) noexcept {
+LoopOutput FollowLoop::step(const LoopInputs& in, std::int64_t t_ns, double dt_s) noexcept {
   LoopOutput out;
   Inputs mi;
   mi.vision = in.vision;
@@ -26,13 +26,6 @@ LoopOutput FollowLoop::step(const LoopInputs& in, std::int64_t t_ns) noexcept {
   mi.op = in.op;
   mi.command_zero = limiter_.last().isZero();
   out.machine = machine_.step(mi, t_ns);
-
-  double dt_s = 0.0;
-  if (have_t_ && t_ns > last_t_ns_) dt_s = static_cast<double>(t_ns - last_t_ns_) * 1e-9;
-  if (!have_t_ || t_ns >= last_t_ns_) {
-    last_t_ns_ = t_ns;
-    have_t_ = true;
-  }
 
   StepRecord& r = out.record;
   r.t_ns = t_ns;

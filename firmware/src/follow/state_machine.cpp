@@ -5,6 +5,43 @@
 namespace ff::follow {
 namespace dm = ff::detmath;
 
+namespace {
+
+// STOPPED, on an arm edge: why it may not arm (kNone: it may). A fault condition refuses even
+// before its debounce has run out; so does a base that moves or a command that is not zero.
+[[nodiscard]] Event armRefusal(const Inputs& in, Reason fault, bool time_ok, const StateMachineConfig& c) noexcept {
+  const BaseInputs& b = in.base;
+  const bool fault_active = fault != Reason::kNone || b.estop || !b.link_ok || b.bumper || b.stall ||
+                            !(b.battery_V >= c.low_battery_V) || in.op.stop || !time_ok;
+  const bool at_rest = in.command_zero && dm::isFinite(b.v_mps) && dm::isFinite(b.w_radps) &&
+                       dm::absd(b.v_mps) <= c.rest_v_mps && dm::absd(b.w_radps) <= c.rest_w_radps;
+  if (fault_active) return Event::kArmRefusedFault;
+  if (!at_rest) return Event::kArmRefusedMoving;
+  return Event::kNone;
+}
+
+// What the wheels may do in state s after the step.
+[[nodiscard]] Motion motionFor(State s, bool good, bool just_acquired, bool searching) noexcept {
+  switch (s) {
+    case State::kFollow:
+      // Within T of a low-confidence stretch the robot already slows: in doubt, zero.
+      return good && !just_acquired ? Motion::kServo : Motion::kRampDown;
+    case State::kLost:
+      return searching ? Motion::kSearch : Motion::kRampDown;
+    default:
+      return Motion::kHold;
+  }
+}
+
+// What the vision pipeline runs on the next frame, from the state after the step.
+void setPipeline(State s, const VisionInputs& v, StepResult& out) noexcept {
+  out.learn_background = s == State::kStandby && !v.background_ready;
+  out.run_acquisition = s == State::kStandby || s == State::kAcquire;
+  out.run_tracker = s == State::kFollow || s == State::kLost;
+}
+
+}  // namespace
+
 const char* motionName(Motion m) noexcept {
   switch (m) {
     case Motion::kHold: return "hold";
@@ -83,18 +120,11 @@ StepResult StateMachine::step(const Inputs& in, std::int64_t t_ns) noexcept {
 
   if (!out.transitioned) {
     switch (state_) {
-      case State::kStopped: {
+      case State::kStopped:
         if (!arm_edge) break;
-        const BaseInputs& b = in.base;
-        const bool fault_active = fault != Reason::kNone || b.estop || !b.link_ok || b.bumper || b.stall ||
-                                  !(b.battery_V >= cfg_.low_battery_V) || in.op.stop || !time_ok;
-        const bool at_rest = in.command_zero && dm::isFinite(b.v_mps) && dm::isFinite(b.w_radps) &&
-                             dm::absd(b.v_mps) <= cfg_.rest_v_mps && dm::absd(b.w_radps) <= cfg_.rest_w_radps;
-        if (fault_active) out.event = Event::kArmRefusedFault;
-        else if (!at_rest) out.event = Event::kArmRefusedMoving;
-        else enter_(State::kStandby, Reason::kArmed, t_ns, out);
+        out.event = armRefusal(in, fault, time_ok, cfg_);
+        if (out.event == Event::kNone) enter_(State::kStandby, Reason::kArmed, t_ns, out);
         break;
-      }
       case State::kStandby:
         if (v.background_ready && v.person_found) {
           enter_(State::kAcquire, Reason::kPersonDetected, t_ns, out);
@@ -133,27 +163,13 @@ StepResult StateMachine::step(const Inputs& in, std::int64_t t_ns) noexcept {
     }
   }
 
+  // Search only once the ramp has reached zero in LOST; then keep turning (the command is not zero).
+  if (state_ == State::kLost && cfg_.search_rotation && in.command_zero) searching_ = true;
   out.state = state_;
   out.last = last_;
   out.stop_reason = state_ == State::kStopped ? stop_reason_ : Reason::kNone;
-  switch (state_) {
-    case State::kFollow:
-      // Within T of a low-confidence stretch the robot already slows: in doubt, zero.
-      out.motion = (good_(v) && !(out.transitioned && last_.reason == Reason::kAcquired)) ? Motion::kServo
-                                                                                         : Motion::kRampDown;
-      break;
-    case State::kLost:
-      // Search only once the ramp has reached zero; then keep turning (the command is not zero).
-      if (cfg_.search_rotation && in.command_zero) searching_ = true;
-      out.motion = searching_ ? Motion::kSearch : Motion::kRampDown;
-      break;
-    default:
-      out.motion = Motion::kHold;
-      break;
-  }
-  out.learn_background = state_ == State::kStandby && !v.background_ready;
-  out.run_acquisition = state_ == State::kStandby || state_ == State::kAcquire;
-  out.run_tracker = state_ == State::kFollow || state_ == State::kLost;
+  out.motion = motionFor(state_, good_(v), out.transitioned && last_.reason == Reason::kAcquired, searching_);
+  setPipeline(state_, v, out);
   return out;
 }
 

@@ -29,50 +29,41 @@ inline F4 sqrt4(F4 v) {
 #endif
 }
 double powd(double x, double p) { return x <= 0.0 ? 0.0 : dm::exp(p * dm::log(x)); }
-}  // namespace
 
-Result<std::unique_ptr<RadiometricSensor>> RadiometricSensor::create(const SensorConfig& c, double f_px, double cx_px,
-                                                                      double cy_px, const char** why) {
-  if (why != nullptr) *why = nullptr;
-  const auto no = [&](const char* m) {
-    if (why != nullptr) *why = m;
-    return fail(Fault::kBadArgument);
-  };
+// Why the config or the lens intrinsics cannot make a sensor (nullptr: they can).
+[[nodiscard]] const char* sensorProblem(const SensorConfig& c, double f_px, double cx_px, double cy_px) noexcept {
   if (c.width_px < 8 || c.height_px < 8 || c.width_px > cap::kMaxImageWidth_px || c.height_px > cap::kMaxImageHeight_px ||
       c.width_px % 2 != 0 || c.height_px % 2 != 0)
-    return no("sensor: width_px/height_px must be even, >= 8 and within the frame capacity");
-  if (!(c.pixelPitch_um >= 0.5 && c.pixelPitch_um <= 30.0)) return no("sensor: pixelPitch_um must be in [0.5, 30]");
+    return "sensor: width_px/height_px must be even, >= 8 and within the frame capacity";
+  if (!(c.pixelPitch_um >= 0.5 && c.pixelPitch_um <= 30.0)) return "sensor: pixelPitch_um must be in [0.5, 30]";
   if (!(c.fNumber >= 0.7 && c.fNumber <= 32.0) || !(c.lensTransmission > 0.0 && c.lensTransmission <= 1.0))
-    return no("sensor: fNumber [0.7, 32] or lensTransmission (0, 1] out of range");
+    return "sensor: fNumber [0.7, 32] or lensTransmission (0, 1] out of range";
   for (double q : c.qe)
-    if (!(q > 0.0 && q <= 1.0)) return no("sensor: qe must be in (0, 1]");
-  if (!(c.fullWell_e >= 100.0 && c.fullWell_e <= 1e6)) return no("sensor: fullWell_e must be in [100, 1e6]");
+    if (!(q > 0.0 && q <= 1.0)) return "sensor: qe must be in (0, 1]";
+  if (!(c.fullWell_e >= 100.0 && c.fullWell_e <= 1e6)) return "sensor: fullWell_e must be in [100, 1e6]";
   if (!(c.darkCurrent_eps >= 0.0 && c.darkCurrent_eps <= 1e5) || !(c.readNoisePre_e >= 0.0 && c.readNoisePre_e <= 1000.0) ||
       !(c.readNoisePost_e >= 0.0 && c.readNoisePost_e <= 1000.0) || !(c.prnu >= 0.0 && c.prnu <= 0.2))
-    return no("sensor: dark current, read noise or prnu [0, 0.2] out of range");
+    return "sensor: dark current, read noise or prnu [0, 0.2] out of range";
   if (c.adcBits < 8 || c.adcBits > 14 || !(c.blackLevel_dn >= 0.0 && c.blackLevel_dn < 64.0))
-    return no("sensor: adcBits must be in [8, 14] and blackLevel_dn in [0, 64)");
-  if (!(c.fps >= 1.0 && c.fps <= 240.0) || c.vblankRows < 0 || c.vblankRows > 10000) return no("sensor: fps [1, 240] or vblankRows out of range");
+    return "sensor: adcBits must be in [8, 14] and blackLevel_dn in [0, 64)";
+  if (!(c.fps >= 1.0 && c.fps <= 240.0) || c.vblankRows < 0 || c.vblankRows > 10000) return "sensor: fps [1, 240] or vblankRows out of range";
   if (!(c.minExposure_ms > 0.0 && c.minExposure_ms <= c.maxExposure_ms && c.maxExposure_ms <= 1000.0 / c.fps + 1e-9))
-    return no("sensor: need 0 < minExposure_ms <= maxExposure_ms <= frame period (1000/fps)");
+    return "sensor: need 0 < minExposure_ms <= maxExposure_ms <= frame period (1000/fps)";
   if (!(c.maxGain >= 1.0 && c.maxGain <= 256.0) || !(c.gain >= 1.0 && c.gain <= c.maxGain))
-    return no("sensor: maxGain must be in [1, 256] and gain in [1, maxGain]");
-  if (!(c.exposure_ms >= c.minExposure_ms && c.exposure_ms <= c.maxExposure_ms)) return no("sensor: exposure_ms outside [min, max]");
+    return "sensor: maxGain must be in [1, 256] and gain in [1, maxGain]";
+  if (!(c.exposure_ms >= c.minExposure_ms && c.exposure_ms <= c.maxExposure_ms)) return "sensor: exposure_ms outside [min, max]";
   if (!(c.aeTarget > 0.0 && c.aeTarget < 1.0) || !(c.aeRate > 0.0 && c.aeRate <= 1.0) || !(c.wbRate >= 0.0 && c.wbRate <= 1.0))
-    return no("sensor: aeTarget (0,1), aeRate (0,1] or wbRate [0,1] out of range");
+    return "sensor: aeTarget (0,1), aeRate (0,1] or wbRate [0,1] out of range";
   for (double g : c.wbGains)
-    if (!(g >= 0.25 && g <= 8.0)) return no("sensor: wbGains must be in [0.25, 8]");
-  if (!(f_px > 10.0 && dm::isFinite(cx_px) && dm::isFinite(cy_px))) return no("sensor: bad lens intrinsics");
+    if (!(g >= 0.25 && g <= 8.0)) return "sensor: wbGains must be in [0.25, 8]";
+  if (!(f_px > 10.0 && dm::isFinite(cx_px) && dm::isFinite(cy_px))) return "sensor: bad lens intrinsics";
+  return nullptr;
+}
 
-  std::unique_ptr<RadiometricSensor> s(new RadiometricSensor(c));
+// Fixed pattern gain of every pixel (w x h): cos^4 natural vignetting times PRNU (its own
+// stream, so it never changes with the temporal noise).
+void fixedPattern(const SensorConfig& c, double f_px, double cx_px, double cy_px, float* pixGain) noexcept {
   const int w = c.width_px, h = c.height_px;
-  const std::size_t n = static_cast<std::size_t>(w) * h;
-  s->pixGain_ = std::make_unique<float[]>(n);
-  s->raw_ = std::make_unique<std::uint16_t[]>(static_cast<std::size_t>(w + 2) * (h + 2));
-  s->yuyv_ = std::make_unique<std::uint8_t[]>(n * 2);
-  if (c.bgrOutput) s->bgr_ = std::make_unique<std::uint8_t[]>(n * 3);
-  // Fixed pattern: cos^4 natural vignetting times PRNU (its own stream, so it never changes with
-  // the temporal noise).
   Pcg32 fpn(c.seed ^ 0xF1A7F1E1D0000001ULL, 0x51D0BEEFULL);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
@@ -83,9 +74,28 @@ Result<std::unique_ptr<RadiometricSensor>> RadiometricSensor::create(const Senso
         g = c2 * c2;
       }
       g = g * (1.0 + c.prnu * static_cast<double>(normal(fpn)));
-      s->pixGain_[static_cast<std::size_t>(y) * w + x] = static_cast<float>(g);
+      pixGain[static_cast<std::size_t>(y) * w + x] = static_cast<float>(g);
     }
   }
+}
+
+}  // namespace
+
+Result<std::unique_ptr<RadiometricSensor>> RadiometricSensor::create(const SensorConfig& c, double f_px, double cx_px,
+                                                                      double cy_px, const char** why) {
+  if (why != nullptr) *why = nullptr;
+  if (const char* problem = sensorProblem(c, f_px, cx_px, cy_px)) {
+    if (why != nullptr) *why = problem;
+    return fail(Fault::kBadArgument);
+  }
+  std::unique_ptr<RadiometricSensor> s(new RadiometricSensor(c));
+  const int w = c.width_px, h = c.height_px;
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  s->pixGain_ = std::make_unique<float[]>(n);
+  s->raw_ = std::make_unique<std::uint16_t[]>(static_cast<std::size_t>(w + 2) * (h + 2));
+  s->yuyv_ = std::make_unique<std::uint8_t[]>(n * 2);
+  if (c.bgrOutput) s->bgr_ = std::make_unique<std::uint8_t[]>(n * 3);
+  fixedPattern(c, f_px, cx_px, cy_px, s->pixGain_.get());
   // sRGB tone curve (IEC 61966-2-1) on 4096 steps.
   for (int i = 0; i < 4096; ++i) {
     const double v = i / 4095.0;

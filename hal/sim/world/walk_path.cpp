@@ -18,32 +18,107 @@ double floorD(double x) {
   return t > x ? t - 1.0 : t;
 }
 
+// Why c cannot make a path, as far as it can be told before the path is built (nullptr: none).
+[[nodiscard]] const char* configProblem(const WalkPathConfig& c) noexcept {
+  if (c.waypointCount < 2 || c.waypointCount > kMaxPathWaypoints)
+    return "walk path: needs 2..kMaxPathWaypoints waypoints";
+  if (c.legCount < 0 || c.legCount > kMaxWalkLegs) return "walk path: legCount out of range";
+  if (!(c.turnRadius_m >= 0.0 && c.turnRadius_m <= 50.0) || !(c.accel_mps2 >= 0.05 && c.accel_mps2 <= 5.0) ||
+      !(c.startDelay_s >= 0.0 && c.startDelay_s <= 3600.0) || !(c.stepLength_m >= 0.2 && c.stepLength_m <= 1.2))
+    return "walk path: turnRadius_m, accel_mps2 [0.05,5], startDelay_s or stepLength_m [0.2,1.2] out of range";
+  for (int i = 0; i < c.waypointCount; ++i) {
+    if (!dm::isFinite(c.waypoints[i].x) || !dm::isFinite(c.waypoints[i].y)) return "walk path: non-finite waypoint";
+    if (i > 0 && norm(c.waypoints[i] - c.waypoints[i - 1]) < 1e-3) return "walk path: coincident waypoints";
+  }
+  return nullptr;
+}
+
+// The corner at waypoint b between a -> b and b -> e: a fillet arc of radius r_m from tin to tout,
+// or none (sharp) for a straight-on waypoint or turnRadius_m 0. The radius shrinks where the
+// neighbouring segments are too short for it.
+struct Corner {
+  bool sharp = true;
+  Vec2 tin, tout;            // tangent points (m)
+  double theta_in = 0.0;     // heading into the corner (rad)
+  double turn = 0.0;         // signed turn (rad), left > 0
+  double r_m = 0.0;
+};
+
+[[nodiscard]] Corner cornerAt(Vec2 a, Vec2 b, Vec2 e, double turnRadius_m) noexcept {
+  Corner k;
+  const double l0 = norm(b - a), l1 = norm(e - b);
+  const Vec2 d0 = (1.0 / l0) * (b - a), d1 = (1.0 / l1) * (e - b);
+  k.turn = dm::atan2(d0.x * d1.y - d0.y * d1.x, dot(d0, d1));
+  const double half = 0.5 * dm::absd(k.turn);
+  if (half < 1e-6 || turnRadius_m <= 0.0) return k;
+  const double tanHalf = dm::sin(half) / dm::cos(half);
+  double r = turnRadius_m;
+  double tlen = r * tanHalf;
+  const double maxT = 0.5 * (l0 < l1 ? l0 : l1);
+  if (tlen > maxT) {
+    tlen = maxT;
+    r = tlen / tanHalf;
+  }
+  k.sharp = false;
+  k.tin = b - tlen * d0;
+  k.tout = b + tlen * d1;
+  k.theta_in = dm::atan2(d0.y, d0.x);
+  k.r_m = r;
+  return k;
+}
+
+// Why a leg's speed or dwell is out of range (nullptr: none).
+[[nodiscard]] const char* legProblem(const WalkLeg& in) noexcept {
+  if (!(in.cruise_mps > 0.0 && in.cruise_mps <= 2.5) || !(in.dwell_s >= 0.0 && in.dwell_s <= 3600.0) ||
+      !dm::isFinite(in.end_s_m))
+    return "walk path: leg cruise_mps must be in (0, 2.5] and dwell_s in [0, 3600]";
+  return nullptr;
+}
+
+// The stop (m) that ends a leg starting at sPrev_m: end_s_m snapped to whole steps of step_m, at
+// most endSnap_m (the last leg always ends there). False if it does not lie beyond sPrev_m by at
+// least a step (an empty last leg is allowed).
+[[nodiscard]] bool legStop(const WalkLeg& in, bool last, double sPrev_m, double step_m, double endSnap_m,
+                           double& s1_m) noexcept {
+  s1_m = (in.end_s_m <= 0.0 || last) ? endSnap_m : dm::roundNearest(in.end_s_m / step_m) * step_m;
+  if (s1_m > endSnap_m) s1_m = endSnap_m;
+  if (s1_m <= sPrev_m + 1e-9) {
+    if (!(last && s1_m >= sPrev_m)) return false;
+    s1_m = sPrev_m;  // an empty last leg
+  }
+  return true;
+}
+
+// Trapezoidal speed law over d_m metres (cruise v_mps, acceleration a_mps2); a triangle when the
+// leg is too short to reach the cruise speed.
+struct SpeedLaw {
+  double vPeak = 0.0, tAcc = 0.0, tCruise = 0.0;
+};
+
+[[nodiscard]] SpeedLaw speedLaw(double d_m, double a_mps2, double v_mps) noexcept {
+  SpeedLaw law;
+  const double d = d_m, a = a_mps2, v = v_mps;
+  if (d <= 0.0) {
+    law.vPeak = 0.0;
+  } else if (d >= v * v / a) {
+    law.vPeak = v;
+    law.tAcc = v / a;
+    law.tCruise = (d - v * v / a) / v;
+  } else {
+    law.vPeak = dm::sqrt(a * d);
+    law.tAcc = law.vPeak / a;
+    law.tCruise = 0.0;
+  }
+  return law;
+}
+
 }  // namespace
 
 Result<WalkPath> WalkPath::create(const WalkPathConfig& c, const char** why) noexcept {
   if (why != nullptr) *why = nullptr;
-  if (c.waypointCount < 2 || c.waypointCount > kMaxPathWaypoints) {
-    bad(why, "walk path: needs 2..kMaxPathWaypoints waypoints");
+  if (const char* problem = configProblem(c)) {
+    bad(why, problem);
     return fail(Fault::kBadArgument);
-  }
-  if (c.legCount < 0 || c.legCount > kMaxWalkLegs) {
-    bad(why, "walk path: legCount out of range");
-    return fail(Fault::kBadArgument);
-  }
-  if (!(c.turnRadius_m >= 0.0 && c.turnRadius_m <= 50.0) || !(c.accel_mps2 >= 0.05 && c.accel_mps2 <= 5.0) ||
-      !(c.startDelay_s >= 0.0 && c.startDelay_s <= 3600.0) || !(c.stepLength_m >= 0.2 && c.stepLength_m <= 1.2)) {
-    bad(why, "walk path: turnRadius_m, accel_mps2 [0.05,5], startDelay_s or stepLength_m [0.2,1.2] out of range");
-    return fail(Fault::kBadArgument);
-  }
-  for (int i = 0; i < c.waypointCount; ++i) {
-    if (!dm::isFinite(c.waypoints[i].x) || !dm::isFinite(c.waypoints[i].y)) {
-      bad(why, "walk path: non-finite waypoint");
-      return fail(Fault::kBadArgument);
-    }
-    if (i > 0 && norm(c.waypoints[i] - c.waypoints[i - 1]) < 1e-3) {
-      bad(why, "walk path: coincident waypoints");
-      return fail(Fault::kBadArgument);
-    }
   }
   WalkPath p;
   p.startDelay_s_ = c.startDelay_s;
@@ -59,30 +134,17 @@ Result<WalkPath> WalkPath::create(const WalkPathConfig& c, const char** why) noe
     s = s + len;
   };
   for (int i = 1; i < n - 1; ++i) {
-    const Vec2 a = c.waypoints[i - 1], b = c.waypoints[i], e = c.waypoints[i + 1];
-    const double l0 = norm(b - a), l1 = norm(e - b);
-    const Vec2 d0 = (1.0 / l0) * (b - a), d1 = (1.0 / l1) * (e - b);
-    const double turn = dm::atan2(d0.x * d1.y - d0.y * d1.x, dot(d0, d1));  // signed, left > 0
-    const double half = 0.5 * dm::absd(turn);
-    if (half < 1e-6 || c.turnRadius_m <= 0.0) {
-      addLine(cursor, b);
-      cursor = b;
+    const Corner k = cornerAt(c.waypoints[i - 1], c.waypoints[i], c.waypoints[i + 1], c.turnRadius_m);
+    if (k.sharp) {
+      addLine(cursor, c.waypoints[i]);
+      cursor = c.waypoints[i];
       continue;
     }
-    const double tanHalf = dm::sin(half) / dm::cos(half);
-    double r = c.turnRadius_m;
-    double tlen = r * tanHalf;
-    const double maxT = 0.5 * (l0 < l1 ? l0 : l1);
-    if (tlen > maxT) {
-      tlen = maxT;
-      r = tlen / tanHalf;
-    }
-    const Vec2 tin = b - tlen * d0, tout = b + tlen * d1;
-    addLine(cursor, tin);
-    const double arcLen = r * dm::absd(turn);
-    p.seg_[p.segCount_++] = Segment{s, arcLen, tin, dm::atan2(d0.y, d0.x), (turn > 0.0 ? 1.0 : -1.0) / r};
+    addLine(cursor, k.tin);
+    const double arcLen = k.r_m * dm::absd(k.turn);
+    p.seg_[p.segCount_++] = Segment{s, arcLen, k.tin, k.theta_in, (k.turn > 0.0 ? 1.0 : -1.0) / k.r_m};
     s = s + arcLen;
-    cursor = tout;
+    cursor = k.tout;
   }
   addLine(cursor, c.waypoints[n - 1]);
   p.length_m_ = s;
@@ -93,38 +155,17 @@ Result<WalkPath> WalkPath::create(const WalkPathConfig& c, const char** why) noe
   double sPrev = 0.0, t = c.startDelay_s;
   const int legs = c.legCount > 0 ? c.legCount : 1;
   for (int i = 0; i < legs; ++i) {
-    WalkLeg in = c.legCount > 0 ? c.legs[i] : WalkLeg{0.0, 1.0, 0.0};
-    if (!(in.cruise_mps > 0.0 && in.cruise_mps <= 2.5) || !(in.dwell_s >= 0.0 && in.dwell_s <= 3600.0) ||
-        !dm::isFinite(in.end_s_m)) {
-      bad(why, "walk path: leg cruise_mps must be in (0, 2.5] and dwell_s in [0, 3600]");
+    const WalkLeg in = c.legCount > 0 ? c.legs[i] : WalkLeg{0.0, 1.0, 0.0};
+    double s1 = 0.0;
+    const char* problem = legProblem(in);
+    if (problem == nullptr && !legStop(in, i == legs - 1, sPrev, L, endSnap, s1))
+      problem = "walk path: legs' end_s_m must increase by at least one step and lie on the path";
+    if (problem != nullptr) {
+      bad(why, problem);
       return fail(Fault::kBadArgument);
     }
-    double s1 = (in.end_s_m <= 0.0 || i == legs - 1) ? endSnap : dm::roundNearest(in.end_s_m / L) * L;
-    if (s1 > endSnap) s1 = endSnap;
-    if (s1 <= sPrev + 1e-9) {
-      if (i == legs - 1 && s1 >= sPrev) s1 = sPrev;  // empty final leg allowed
-      else {
-        bad(why, "walk path: legs' end_s_m must increase by at least one step and lie on the path");
-        return fail(Fault::kBadArgument);
-      }
-    }
-    Leg lg;
-    lg.s0 = sPrev;
-    lg.s1 = s1;
-    lg.t0 = t;
-    lg.dwell = in.dwell_s;
-    const double d = s1 - sPrev, a = c.accel_mps2, v = in.cruise_mps;
-    if (d <= 0.0) {
-      lg.vPeak = 0.0;
-    } else if (d >= v * v / a) {
-      lg.vPeak = v;
-      lg.tAcc = v / a;
-      lg.tCruise = (d - v * v / a) / v;
-    } else {
-      lg.vPeak = dm::sqrt(a * d);
-      lg.tAcc = lg.vPeak / a;
-      lg.tCruise = 0.0;
-    }
+    const SpeedLaw law = speedLaw(s1 - sPrev, c.accel_mps2, in.cruise_mps);
+    const Leg lg{sPrev, s1, t, law.vPeak, law.tAcc, law.tCruise, in.dwell_s};
     t = t + 2.0 * lg.tAcc + lg.tCruise + lg.dwell;
     p.leg_[p.legCount_++] = lg;
     sPrev = s1;

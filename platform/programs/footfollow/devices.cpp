@@ -5,6 +5,7 @@
 #include "footfollow/hal/linux/tcp_stream.hpp"
 #include "footfollow/hal/linux/v4l2_camera.hpp"
 #include "footfollow/platform/config_derive.hpp"
+#include "footfollow/platform/sim/sim_devices.hpp"
 
 namespace ff::program {
 namespace {
@@ -53,7 +54,9 @@ bool Devices::buildLink(const platform::Config& c, std::string* why) {
     return true;
   }
   if (t == "sim") {
-    fake_pioneer_ = std::make_unique<hal::sim::FakePioneer>();
+    auto plan = platform::sim::planSimDevices(c, why);  // the same simulated base as the lock-step runs
+    if (!plan) return false;
+    fake_pioneer_ = std::make_unique<hal::sim::FakePioneer>(plan->fake);
     if (!fake_pioneer_->openPty() || !fake_pioneer_->startThread(clock()))
       return no(why, "motor.transport = \"sim\": cannot start the fake Pioneer on a pty");
     arcos_transport_ = std::make_unique<hal::SerialPort>(fake_pioneer_->devicePath(), c.motor.baud);

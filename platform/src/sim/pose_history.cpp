@@ -2,8 +2,7 @@
 
 namespace ff::platform::sim {
 
-void PoseHistory::sample(std::int64_t t_ns, const hal::sim::FakeGroundTruth& truth) noexcept {
-  const hal::world::Pose2 p{truth.x_m, truth.y_m, truth.theta_rad};
+void PoseHistory::sample(std::int64_t t_ns, const hal::world::Pose2& p) noexcept {
   if (n_ > 0 && ring_[head_].t_ns >= t_ns) {
     if (ring_[head_].t_ns == t_ns) ring_[head_].pose = p;
     return;

@@ -1,6 +1,5 @@
 #include "footfollow/platform/sim/realtime_world.hpp"
 
-#include "footfollow/core/detmath.hpp"
 #include "footfollow/platform/sim/sim_devices.hpp"
 
 namespace ff::platform::sim {
@@ -13,19 +12,8 @@ hal::world::Pose2 FakePioneerPose::robotPose(std::int64_t) const {
 hal::world::Pose2 DrivesPose::robotPose(std::int64_t) const {
   const std::int32_t l = drives_.status(0).position_counts, r = drives_.status(1).position_counts;
   std::lock_guard lock(mu_);
-  if (have_) {
-    const double dl = hal::cia402::metresFromCounts(g_, (g_.invert_left ? -1.0 : 1.0) * static_cast<double>(l - left_));
-    const double dr = hal::cia402::metresFromCounts(g_, (g_.invert_right ? -1.0 : 1.0) * static_cast<double>(r - right_));
-    const double ds = 0.5 * (dl + dr), dth = (dr - dl) / g_.track_width_m;
-    const double mid = pose_.theta_rad + 0.5 * dth;
-    pose_.x_m += ds * detmath::cos(mid);
-    pose_.y_m += ds * detmath::sin(mid);
-    pose_.theta_rad += dth;
-  }
-  have_ = true;
-  left_ = l;
-  right_ = r;
-  return pose_;
+  odo_.update(l, r);
+  return odo_.pose();
 }
 
 Result<std::unique_ptr<RealtimeWorld>> RealtimeWorld::create(const Config& c, hal::Clock& clock,

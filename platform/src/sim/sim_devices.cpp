@@ -65,6 +65,10 @@ Result<SimDevicePlan> planSimDevices(const Config& c, std::string* why) {
   p.fake.sip_period_ns = std::int64_t{c.sim.sip_period_ms} * 1'000'000;
   p.fake.trans_vel_max_mmps = c.sim.robot_vel_max_mps * 1000.0;
   p.link = arcosLinkConfig(c);
+  p.can_bus = c.motor.transport == "can";
+  p.can_link = cia402LinkConfig(c);
+  p.drives.nodes[0] = c.can.link.left_node;
+  p.drives.nodes[1] = c.can.link.right_node;
   p.stack.firmware = firmwareConfig(c);
   p.stack.firmware.tracker.seed = trialSeed(seed, 1);  // the trial's particle-filter stream
   p.stack.supervisor = supervisorConfig(c);

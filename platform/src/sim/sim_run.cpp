@@ -4,9 +4,8 @@
 #include <optional>
 
 #include "footfollow/core/detmath.hpp"
-#include "footfollow/hal/linux/arcos_link.hpp"
+#include "footfollow/core/contract.hpp"
 #include "footfollow/hal/linux/linux_clock.hpp"
-#include "footfollow/hal/linux/serial_port.hpp"
 #include "footfollow/hal/sim/fake_pioneer.hpp"
 #include "footfollow/hal/sim/sim_clock.hpp"
 #include "footfollow/hal/sim/world/renderer.hpp"
@@ -16,9 +15,9 @@
 #include "footfollow/platform/config_derive.hpp"
 #include "footfollow/platform/follow_stack.hpp"
 #include "footfollow/platform/sim/frame_truth.hpp"
-#include "footfollow/platform/sim/lockstep_transport.hpp"
 #include "footfollow/platform/sim/pose_history.hpp"
 #include "footfollow/platform/sim/run_stats.hpp"
+#include "footfollow/platform/sim/sim_base.hpp"
 #include "footfollow/platform/sim/sim_devices.hpp"
 
 namespace ff::platform::sim {
@@ -36,10 +35,7 @@ struct SimRun::Impl {
   PoseHistory poses;
   std::unique_ptr<hal::sim::WorldCamera> camera;
   std::optional<hal::world::WorldLightSensor> light;
-  std::unique_ptr<hal::sim::FakePioneer> fake;
-  std::unique_ptr<hal::SerialPort> serial;
-  std::unique_ptr<LockstepTransport> lockstep;
-  std::unique_ptr<hal::ArcosLink> link;
+  std::unique_ptr<SimBase> base;    // the fake Pioneer or the fake drives, with the program's link
   std::unique_ptr<FollowStack> stack;
   FailureMonitor monitor{};
   RunStats stats;
@@ -61,8 +57,7 @@ struct SimRun::Impl {
 
 void SimRun::Impl::serviceBase() {
   const std::int64_t t = clock.now_ns();
-  fake->service(t);
-  poses.sample(t, fake->truth());
+  poses.sample(t, base->service(t));
 }
 
 Status SimRun::Impl::open(std::string* why) {
@@ -81,23 +76,20 @@ Status SimRun::Impl::open(std::string* why) {
   auto lm = hal::world::LightSensorModel::create(plan.light, &w);
   if (!lm) return bad(w ? w : "sim: bad light sensor");
   light.emplace(world->illumination(), clock, poses, *lm);
-  fake = std::make_unique<hal::sim::FakePioneer>(plan.fake);
-  if (auto s = fake->openPty(); !s) return bad("sim: cannot open the fake Pioneer's pty", s.error());
-  serial = std::make_unique<hal::SerialPort>(fake->devicePath(), cfg.program.motor.baud);
-  lockstep = std::make_unique<LockstepTransport>(*serial, *fake, clock);
-  link = std::make_unique<hal::ArcosLink>(*lockstep, clock, plan.link);
+  std::string bw;
+  auto b = makeSimBase(plan, cfg.program, clock, &bw);
+  if (!b) return bad(bw, b.error());
+  base = std::move(*b);
 
   // The program starts at plan.start_ns of the world's time, opens its devices, then runs.
   clock.advanceTo(plan.start_ns);
   serviceBase();
-  if (auto s = link->open(); !s) return bad(lockstep->stalled() ? "sim: the lock-step channel stalled in the handshake"
-                                                                : "sim: the ARCOS handshake with the fake Pioneer failed",
-                                            s.error());
+  if (auto s = base->openLink(&bw); !s) return bad(bw, s.error());
   if (auto s = camera->open(); !s) return bad("sim: world camera failed to open", s.error());
   if (auto s = light->open(); !s) return bad("sim: world light sensor failed to open", s.error());
   if (auto s = camera->start(); !s) return bad("sim: world camera failed to start", s.error());
   stack = std::make_unique<FollowStack>();
-  if (auto s = stack->init(plan.stack, StackDevices{&clock, camera.get(), link.get(), &*light, nullptr}, &w); !s)
+  if (auto s = stack->init(plan.stack, StackDevices{&clock, camera.get(), &base->link(), &*light, nullptr}, &w); !s)
     return bad(w ? w : "sim: the program refuses its configuration");
   if (auto s = stack->control().begin(); !s) return bad("sim: ENABLE 1 failed", s.error());
   light_next_ns = clock.now_ns();
@@ -138,7 +130,7 @@ Result<bool> SimRun::Impl::runNextEvent() {
   }
   const TickReport rep = stack->control().tick();
   stats.tick(rep, clock.now_ns(), out, pending_latency);
-  if (lockstep->stalled()) return fail(Fault::kTimeout);
+  if (base->stalled()) return fail(Fault::kTimeout);
   return false;
 }
 
@@ -161,9 +153,9 @@ void SimRun::Impl::recordFrame() {
 
 SimRun::SimRun(std::unique_ptr<Impl> impl) noexcept : impl_(std::move(impl)) {}
 SimRun::~SimRun() {
-  if (impl_ && impl_->link) {
+  if (impl_ && impl_->base) {
     impl_->stack.reset();
-    impl_->link->close();
+    impl_->base->closeLink();
   }
 }
 
@@ -208,9 +200,11 @@ RunSummary SimRun::summary() const {
   s.simulated_s = static_cast<double>(m.clock.now_ns() - m.plan.start_ns) * 1e-9;
   s.frames = m.frames;
   s.stopReason = m.stack->control().stopReason();
-  s.framesToRobot = m.link->stats().frames_sent;
-  s.bytesToRobot = m.lockstep->bytesToRobot();
-  s.bytesFromRobot = m.lockstep->bytesFromRobot();
+  const WireCounts wc = m.base->wire();
+  s.canBus = m.plan.can_bus;
+  s.framesToRobot = wc.frames_to_robot;
+  s.bytesToRobot = wc.bytes_to_robot;
+  s.bytesFromRobot = wc.bytes_from_robot;
   s.visionWall_s = m.visionWall;
   s.totalWall_s = m.totalWall;
   return s;
@@ -222,7 +216,13 @@ const hal::world::RenderedFrame& SimRun::lastFrame() const noexcept { return imp
 const follow::FirmwareStep& SimRun::firmware() const noexcept { return impl_->stack->followStep().firmware(); }
 const FirmwareOutput& SimRun::lastOutput() const noexcept { return impl_->out; }
 const hal::world::World& SimRun::world() const noexcept { return *impl_->world; }
-hal::sim::FakePioneer& SimRun::fake() noexcept { return *impl_->fake; }
+hal::sim::FakePioneer& SimRun::fake() noexcept {
+  hal::sim::FakePioneer* p = impl_->base->pioneer();
+  FF_EXPECTS(p != nullptr, "SimRun::fake: the base is the fake Pioneer (motor.transport != \"can\")");
+  return *p;
+}
+hal::sim::Cia402DriveFake* SimRun::drives() noexcept { return impl_->base->drives(); }
+hal::world::Pose2 SimRun::truePose() const noexcept { return impl_->poses.robotPose(impl_->clock.now_ns()); }
 const Config& SimRun::config() const noexcept { return impl_->cfg.program; }
 std::uint64_t SimRun::hash() const noexcept { return impl_->stats.hash(); }
 

@@ -412,4 +412,103 @@ TEST(StateMachine, NamesAreDistinct) {
   for (int i = 0; i <= 3; ++i) EXPECT_STRNE(motionName(static_cast<Motion>(i)), "unknown");
 }
 
+// A long pseudo-random run through every state, every transition and every event, hashed field by
+// field: the step's decisions must not change by accident (a refactor shows here). The run is
+// checked to reach every state, motion and event, so the hash covers them all.
+struct Mix {
+  std::uint64_t s;
+  std::uint32_t next() {
+    s += 0x9E3779B97F4A7C15ULL;
+    std::uint64_t z = s;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return static_cast<std::uint32_t>((z ^ (z >> 31)) >> 32);
+  }
+  bool chance(std::uint32_t per_mille) { return next() % 1000 < per_mille; }
+};
+
+std::uint64_t fnvAdd(std::uint64_t h, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) h = (h ^ ((v >> (8 * i)) & 0xFF)) * 0x100000001B3ULL;
+  return h;
+}
+
+// One step's inputs: a "regime" (person present, tracking good or bad) holds for a while, faults
+// and operator actions are rare, time sometimes stalls or runs backwards.
+Inputs randomInputs(Mix& r, int regime, bool arm_level) {
+  Inputs in;
+  in.base = okBase();
+  in.op.arm = arm_level;
+  in.vision.background_ready = regime != 0 || r.chance(300);
+  in.vision.person_found = regime >= 1 && r.chance(regime == 1 ? 900 : 600);
+  in.vision.person_consistent = r.chance(regime == 1 ? 950 : 500);
+  in.vision.feature_valid = r.chance(regime == 2 ? 980 : 300);
+  in.vision.confidence = regime == 2 ? 0.2f + 0.8f * static_cast<float>(r.next() % 1000) / 1000.0f
+                                     : 0.4f * static_cast<float>(r.next() % 1000) / 1000.0f;
+  if (r.chance(5)) in.vision.confidence = std::numeric_limits<float>::quiet_NaN();
+  in.vision.near_prediction = r.chance(regime == 3 ? 950 : 400);
+  in.command_zero = r.chance(850);
+  in.base.v_mps = r.chance(900) ? 0.0f : 0.1f;
+  in.base.w_radps = r.chance(950) ? 0.01f : -0.2f;
+  in.base.battery_V = r.chance(990) ? 12.5f : 10.5f;
+  in.base.link_ok = !r.chance(3);
+  in.base.bumper = r.chance(2);
+  in.base.stall = r.chance(2);
+  in.base.estop = r.chance(2);
+  in.op.stop = r.chance(3);
+  return in;
+}
+
+std::uint64_t goldenRun(const StateMachineConfig& c, std::uint64_t seed, std::set<int>& seen) {
+  StateMachine m = *StateMachine::create(c);
+  Mix r{seed};
+  std::uint64_t h = 0xCBF29CE484222325ULL;
+  std::int64_t t = 0;
+  int regime = 0;
+  bool arm = false;
+  for (int i = 0; i < 20000; ++i) {
+    if (r.chance(20)) regime = static_cast<int>(r.next() % 4);
+    if (r.chance(m.state() == State::kStopped ? 200 : 10)) arm = !arm;
+    const Inputs in = randomInputs(r, regime, arm);
+    const std::uint32_t dt = r.next() % 1000;
+    t += dt < 3 ? -kTick : dt < 6 ? 0 : kTick;
+    const StepResult o = m.step(in, t);
+    seen.insert(static_cast<int>(o.state));
+    seen.insert(10 + static_cast<int>(o.motion));
+    seen.insert(20 + static_cast<int>(o.event));
+    if (o.transitioned) seen.insert(100 + static_cast<int>(o.last.reason));
+    h = fnvAdd(h, static_cast<std::uint64_t>(o.state) | static_cast<std::uint64_t>(o.motion) << 8 |
+                      static_cast<std::uint64_t>(o.transitioned) << 16 | static_cast<std::uint64_t>(o.event) << 24 |
+                      static_cast<std::uint64_t>(o.stop_reason) << 32 | static_cast<std::uint64_t>(o.learn_background) << 48 |
+                      static_cast<std::uint64_t>(o.run_acquisition) << 49 | static_cast<std::uint64_t>(o.run_tracker) << 50);
+    h = fnvAdd(h, static_cast<std::uint64_t>(o.last.from) | static_cast<std::uint64_t>(o.last.to) << 8 |
+                      static_cast<std::uint64_t>(o.last.reason) << 16);
+    h = fnvAdd(h, static_cast<std::uint64_t>(o.last.t_ns));
+    h = fnvAdd(h, static_cast<std::uint64_t>(m.stopReason()));
+  }
+  return h;
+}
+
+TEST(StateMachine, RandomRunMatchesTheRecordedHash) {
+  StateMachineConfig quick;
+  quick.acquire_frames = 1;  // STANDBY -> ACQUIRE -> FOLLOW in one step
+  quick.reacquire_frames = 2;
+  quick.search_rotation = true;
+  quick.search_timeout_ns = 3'000'000'000;
+  quick.low_battery_hold_ns = 0;
+  StateMachineConfig slow;
+  slow.lost_after_ns = 100'000'000;
+  slow.acquire_miss_frames = 0;
+  const StateMachineConfig configs[] = {StateMachineConfig{}, quick, slow};
+  const std::uint64_t want[] = {0xffb089fa0ef7f627ULL, 0xd5c4ff2b182011e0ULL, 0x0e9e84200ef0c709ULL};
+  std::set<int> seen;
+  for (int k = 0; k < 3; ++k) {
+    const std::uint64_t h = goldenRun(configs[k], 7 + static_cast<std::uint64_t>(k), seen);
+    EXPECT_EQ(h, want[k]) << "config " << k << ": now 0x" << std::hex << h;
+  }
+  for (int s = 0; s <= 4; ++s) EXPECT_TRUE(seen.count(s)) << "state " << s;
+  for (int mo = 0; mo <= 3; ++mo) EXPECT_TRUE(seen.count(10 + mo)) << "motion " << mo;
+  for (int e = 0; e <= 3; ++e) EXPECT_TRUE(seen.count(20 + e)) << "event " << e;
+  for (int reason = 2; reason <= 15; ++reason) EXPECT_TRUE(seen.count(100 + reason)) << "reason " << reason;
+}
+
 }  // namespace

@@ -268,6 +268,7 @@ class CanRig final : public test::MotorLinkRig {
   }
   MotorLink& link() override { return *link_; }
   void advance(int ms) override { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
+  [[nodiscard]] int slack() const override { return 20; }  // the drive fake runs on its own thread in real time
   double trueV() override { return twist(fake_->status(0).velocity_cps, fake_->status(1).velocity_cps).v_mps; }
   // A drive out of Operation Enabled holds no setpoint: re-enabling makes the link send a new one.
   double trueSetV() override {

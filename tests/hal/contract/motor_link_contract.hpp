@@ -30,6 +30,10 @@ class MotorLinkRig {
   virtual void restoreLink() = 0;
   // Empty if the backend keeps the whole contract; else why a check is skipped.
   [[nodiscard]] virtual const char* knownGap() const { return ""; }
+  // How many times longer than the contract's time a wait for an outcome may take: 1 for rigs on
+  // a simulated clock (exact), more for rigs whose fake runs on its own thread in real time, so a
+  // loaded machine cannot fail them (the outcome is still required, only later).
+  [[nodiscard]] virtual int slack() const { return 1; }
 };
 
 struct RigFactory {
@@ -62,6 +66,15 @@ class MotorLinkContract : public ::testing::TestWithParam<RigFactory> {
       rig_->advance(10);
     }
     return last;
+  }
+  // Polls like settle() until done() holds, for at most ms x the rig's slack; returns done().
+  bool settleUntil(const std::function<bool()>& done, int ms) {
+    for (int t = 0; t < ms * rig_->slack(); t += 10) {
+      if (done()) return true;
+      (void)link().poll();
+      rig_->advance(10);
+    }
+    return done();
   }
   std::unique_ptr<MotorLinkRig> rig_;
 };

@@ -65,10 +65,8 @@ TEST_P(MotorLinkContract, NanIsRefusedAndZeroesTheSetpoint) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   EXPECT_EQ(link().send({nan, 0.0f}).error(), Fault::kBadArgument);
   EXPECT_EQ(link().send({0.1f, std::numeric_limits<float>::infinity()}).error(), Fault::kBadArgument);
-  settle(150);
-  EXPECT_EQ(rig_->trueSetV(), 0.0);
-  settle(1200);
-  EXPECT_EQ(rig_->trueV(), 0.0);
+  EXPECT_TRUE(settleUntil([&] { return rig_->trueSetV() == 0.0; }, 150)) << rig_->trueSetV();
+  EXPECT_TRUE(settleUntil([&] { return rig_->trueV() == 0.0; }, 1200)) << rig_->trueV();
 }
 
 TEST_P(MotorLinkContract, StopNowZeroesTheSetpointAtOnce) {
@@ -76,10 +74,9 @@ TEST_P(MotorLinkContract, StopNowZeroesTheSetpointAtOnce) {
   ASSERT_TRUE(link().enableMotors(true));
   drive({0.25f, 0.2f}, 500);
   link().stopNow();
-  settle(100);  // STOP is written at once; the margin covers the fake's servicing on a loaded host
-  EXPECT_EQ(rig_->trueSetV(), 0.0);
-  settle(1500);
-  EXPECT_EQ(rig_->trueV(), 0.0);
+  // STOP is written at once; the margin covers the fake's servicing (exact on a simulated clock).
+  EXPECT_TRUE(settleUntil([&] { return rig_->trueSetV() == 0.0; }, 100)) << rig_->trueSetV();
+  EXPECT_TRUE(settleUntil([&] { return rig_->trueV() == 0.0; }, 1500)) << rig_->trueV();
 }
 
 TEST_P(MotorLinkContract, DisablingMotorsStopsThem) {
@@ -87,9 +84,13 @@ TEST_P(MotorLinkContract, DisablingMotorsStopsThem) {
   ASSERT_TRUE(link().enableMotors(true));
   drive({0.2f, 0.0f}, 500);
   ASSERT_TRUE(link().enableMotors(false));
-  const MotorState s = settle(1200);
-  EXPECT_FALSE(s.motors_enabled);
-  EXPECT_EQ(rig_->trueV(), 0.0);
+  EXPECT_TRUE(settleUntil(
+      [&] {
+        auto p = link().poll();
+        return p && !p->motors_enabled && rig_->trueV() == 0.0;
+      },
+      1200))
+      << rig_->trueV();
 }
 
 TEST_P(MotorLinkContract, RepeatedEnableCallsEndInTheLastState) {
@@ -153,11 +154,6 @@ class FakeRig final : public MotorLinkRig {
   bool trueEnabled() override { return link_.motorsEnabled(); }
   void cutLink() override { link_.setLinkDown(true); }
   void restoreLink() override { link_.setLinkDown(false); }
-  // FakeMotorLink keeps its setpoint and enable through setLinkDown(true), so the base drives
-  // again when the link returns; the real links zero it. Needs a fix in hal/sim/fake_motor_link.
-  [[nodiscard]] const char* knownGap() const override {
-    return "FakeMotorLink resumes its old setpoint after setLinkDown(false) (hal/sim/fake_motor_link.cpp)";
-  }
 
  private:
   sim::FakeMotorLink link_;

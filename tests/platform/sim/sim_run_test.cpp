@@ -1,13 +1,16 @@
 // The simulated run of the robot's program (FollowStack against the simulated devices, lock-step
 // under a SimClock): byte-identical for a seed, the program's parts all in the loop, bad
-// configuration named, and H' following in bright light.
+// configuration named, and H' following in bright light; over the ARCOS link to the fake Pioneer
+// and, with motor.transport = "can", over the CiA 402 link to the fake drives.
 #include "footfollow/platform/sim/sim_run.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
+#include "footfollow/hal/sim/cia402_drive_fake.hpp"
 #include "footfollow/hal/sim/fake_pioneer.hpp"
 #include "footfollow/hal/sim/world/renderer.hpp"
 
@@ -24,8 +27,9 @@ struct Fnv {
   void val(const T& v) { add(&v, sizeof v); }
 };
 
-SimRunConfig shortRun(std::int64_t seed, double duration_s) {
+SimRunConfig shortRun(std::int64_t seed, double duration_s, const char* transport = "serial") {
   SimRunConfig c;
+  c.program.motor.transport = transport;  // anything but "can": the fake Pioneer
   c.program.sim.seed = seed;
   c.program.sim.duration_s = duration_s;
   c.program.sim.geometry_block_px = 2;  // faster; the same code path otherwise
@@ -143,6 +147,84 @@ TEST(SimRun, HprimeFollowsInBrightLight) {
   EXPECT_LT(maxDist, c.failure.maxDistance_m);
   EXPECT_GT(sum.followFrames, 100u);
   EXPECT_GT((*s)->fake().truth().x_m - startX, 2.0) << "the robot did not drive after the person";
+}
+
+// Over CAN the first control tick is late with the robot's tick tolerance (5 ms):
+// ControlLoop::begin() sets the first deadline one period ahead, then Cia402Link::enableMotors(true)
+// takes 30 ms (three 10 ms slices), so the first tick runs 10 ms late and the supervisor latches
+// kTickJitter, as it would on the robot. Pinned here; the runs below admit that one late tick.
+// The CiA 402 enable sequence (three controlword steps, each acknowledged by the drives' TPDO1)
+// ends before the control loop's schedule starts, so the first tick is on time with the robot's
+// own 5 ms tolerance (the supervisor would latch tick_jitter otherwise).
+TEST(SimRunCan, FirstTicksAreOnTimeAfterTheEnableSequence) {
+  std::string why;
+  auto s = SimRun::create(shortRun(3, 1.5, "can"), &why);
+  ASSERT_TRUE(s.has_value()) << why;
+  while (!(*s)->done()) {
+    auto r = (*s)->step();
+    ASSERT_TRUE(r.has_value());
+    EXPECT_EQ(r->stopReason, Fault::kNone) << faultName(r->stopReason) << " at " << r->t_s;
+  }
+}
+
+SimRunConfig canRun(std::int64_t seed, double duration_s) { return shortRun(seed, duration_s, "can"); }
+
+TEST(SimRunCan, SameSeedSameRunByteForByteDifferentSeedDifferentRun) {
+  // The same 9 s over CAN: the Cia402Link's NMT start-up and enable sequence, RPDOs and SYNCs
+  // every tick, the drives' TPDOs and heartbeats, all in lock-step.
+  int f1 = 0;
+  RunSummary sum{};
+  const std::uint64_t a = runHash(canRun(7, 9.0), &f1, &sum);
+  const std::uint64_t b = runHash(canRun(7, 9.0));
+  const std::uint64_t c = runHash(canRun(8, 9.0));
+  EXPECT_NE(a, 0u);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  EXPECT_NE(a, runHash(shortRun(7, 9.0))) << "the CAN run is the ARCOS run: the option did nothing";
+  EXPECT_GT(f1, 0) << "the run never reached FOLLOW, so the loop was not closed";
+  EXPECT_TRUE(sum.canBus);
+  EXPECT_EQ(sum.stopReason, Fault::kNone) << faultName(sum.stopReason);
+  // The CANopen start-up (NMT, the first Operational heartbeat, the enable) takes ~150 ms.
+  EXPECT_NEAR(static_cast<double>(sum.ticks), 50.0 * (sum.simulated_s - 0.15), 3.0);
+  EXPECT_NEAR(static_cast<double>(sum.frames), 30.0 * (sum.simulated_s - 0.15), 3.0);
+  // Each tick: an RPDO1 to each drive and a SYNC; each SYNC: TPDO1 + TPDO2 from each drive.
+  EXPECT_GE(sum.framesToRobot, 3 * sum.ticks);
+  EXPECT_GE(sum.bytesFromRobot, 2 * 8 * sum.ticks);
+  EXPECT_GT(sum.latencyMean_ms, 0.0);
+  EXPECT_LE(sum.latencyMax_ms, 33.4 + 20.0 + 0.1);
+}
+
+// H' follows in bright light over CAN as over ARCOS; the base's true pose is the drives' dead
+// reckoning, which the link's own odometry (from the TPDO2 it last read) stays close to.
+TEST(SimRunCan, HprimeFollowsInBrightLight) {
+  SimRunConfig c = canRun(3, 20.0);
+  c.program.sim.light_profile = "constant";  // 27.4 lx everywhere
+  std::string why;
+  auto s = SimRun::create(c, &why);
+  ASSERT_TRUE(s.has_value()) << why;
+  ASSERT_NE((*s)->drives(), nullptr);
+  double maxDist = 0.0, startX = 0.0, maxOdomGap_m = 0.0;
+  bool first = true;
+  while (!(*s)->done()) {
+    auto r = (*s)->step();
+    ASSERT_TRUE(r.has_value()) << faultName(r.error());
+    const double gx = r->odomX_m - r->trueX_m, gy = r->odomY_m - r->trueY_m;
+    maxOdomGap_m = std::max(maxOdomGap_m, std::max(gx < 0 ? -gx : gx, gy < 0 ? -gy : gy));
+    if (r->state == follow::State::kFollow) {
+      if (first) startX = r->trueX_m;
+      first = false;
+      if (r->distance_m > maxDist) maxDist = r->distance_m;
+    }
+  }
+  const RunSummary sum = (*s)->summary();
+  EXPECT_GE(sum.failure.firstFollow_s, 0.0);
+  EXPECT_FALSE(sum.failure.failed) << failureReasonName(sum.failure.reason) << " at " << sum.failure.failT_s << " s";
+  EXPECT_EQ(sum.stopReason, Fault::kNone) << faultName(sum.stopReason);
+  EXPECT_LT(maxDist, c.failure.maxDistance_m);
+  EXPECT_GT(sum.followFrames, 100u);
+  EXPECT_GT((*s)->truePose().x_m - startX, 2.0) << "the robot did not drive after the person";
+  // One SYNC period (20 ms) at the P3-DX's top speed (1.2 m/s) is 2.4 cm.
+  EXPECT_LT(maxOdomGap_m, 0.03);
 }
 
 }  // namespace

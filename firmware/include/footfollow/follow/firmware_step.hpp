@@ -8,10 +8,12 @@
 //            K-th consistent frame, when acquire() last succeeds);
 //   FOLLOW / LOST  tracker.step(); in LOST "near the prediction" = s within reacquire_gate_px of
 //            the last s that was servoed on (the tracker's own filters carry the motion model).
+// Time: dt_s = time since the previous step's t_ns (StepDt: 0 on the first step, when t_ns repeats
+// or goes back), computed once per step and given to both the tracker and FollowLoop's limiter.
 // On STOPPED -> STANDBY (re-arm) the background and the colour model are forgotten (the robot may
 // have moved); on ACQUIRE -> STANDBY the colour model is forgotten.
 // Storage: the tracker lives inside (~6 MB): give FirmwareStep static storage, make it once.
-// Thread: the control thread. Deterministic: yes (same frames, times, inputs and seed give the
+// Thread: the vision (frame) thread. Deterministic: yes (same frames, times, inputs and seed give the
 // same bits). No allocation, clock or I/O after init().
 #include <cstdint>
 #include <optional>
@@ -65,8 +67,7 @@ class FirmwareStep {
   RectPx prev_box_{};
   bool have_seen_ = false;
   PointPx last_seen_{};
-  bool have_t_ = false;
-  std::int64_t last_t_ns_ = 0;
+  StepDt dt_{};  // the step's time step, computed once for the tracker and the loop
 };
 
 }  // namespace ff::follow

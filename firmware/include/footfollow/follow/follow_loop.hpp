@@ -1,6 +1,8 @@
 #pragma once
 // One deterministic control step, independent of the tracker type:
-//   (vision inputs + feature s, base state, operator commands, t_ns) -> wheel command + record.
+//   (vision inputs + feature s, base state, operator commands, t_ns, dt_s) -> wheel command + record.
+// t_ns is the step's time (the frame's capture time), dt_s the time since the previous step in s:
+// FirmwareStep computes dt_s once (StepDt) and gives the same value to the tracker and the limiter.
 // Composes the state machine, the camera model + IBVS and the output limits:
 //   Motion::kHold     -> zero at once (STOPPED, STANDBY, ACQUIRE; and an IBVS fault in FOLLOW,
 //                        e.g. kNearHorizon: in doubt, zero)
@@ -27,6 +29,26 @@ struct FollowLoopConfig {
   control::LimitsConfig limits{};
   StateMachineConfig machine{};
   double search_w_radps = 0.4;  // LOST search turn rate (if machine.search_rotation)
+};
+
+// Time since the previous step, in s, from successive step times t_ns: 0 on the first step and
+// whenever t_ns does not advance; a time that goes back is ignored (the previous time is kept).
+// Deterministic (one int64 difference, one multiply).
+class StepDt {
+ public:
+  [[nodiscard]] double next(std::int64_t t_ns) noexcept {
+    double dt_s = 0.0;
+    if (have_t_ && t_ns > last_t_ns_) dt_s = static_cast<double>(t_ns - last_t_ns_) * 1e-9;
+    if (!have_t_ || t_ns >= last_t_ns_) {
+      last_t_ns_ = t_ns;
+      have_t_ = true;
+    }
+    return dt_s;
+  }
+
+ private:
+  bool have_t_ = false;
+  std::int64_t last_t_ns_ = 0;
 };
 
 struct LoopInputs {
@@ -69,7 +91,12 @@ class FollowLoop {
   // kBadArgument if any part of the configuration is invalid.
   [[nodiscard]] static Result<FollowLoop> create(const FollowLoopConfig& cfg) noexcept;
 
-  LoopOutput step(const LoopInputs& in, std::int64_t t_ns) noexcept;
+  // dt_s: time since the previous step (StepDt), for the limiter's acceleration limits; a
+  // negative or non-finite dt_s is sanitised by the limiter (zero command).
+  LoopOutput step(const LoopInputs& in, std::int64_t t_ns, double dt_s) noexcept;
+  // Standalone use (tests, tools): dt_s derived here from successive t_ns. Do not mix with the
+  // three-argument step on one loop.
+  LoopOutput step(const LoopInputs& in, std::int64_t t_ns) noexcept { return step(in, t_ns, dt_.next(t_ns)); }
 
   [[nodiscard]] State state() const noexcept { return machine_.state(); }
   [[nodiscard]] const camera::CameraModel& camera() const noexcept { return ibvs_.model(); }
@@ -83,8 +110,7 @@ class FollowLoop {
   StateMachine machine_;
   double search_w_radps_;
   double last_seen_x_ = 0.0;  // s'.x of the last servoed frame (search direction)
-  bool have_t_ = false;
-  std::int64_t last_t_ns_ = 0;
+  StepDt dt_{};               // the standalone step's clock only
   InternalErrors errors_{};
 };
 

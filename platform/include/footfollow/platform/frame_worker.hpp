@@ -41,7 +41,7 @@ class FrameWorker {
 
   // Processes one frame if one comes within the timeout. Returns the camera's error, if any.
   Status once() noexcept;
-  // Starts the vision thread with these settings; false if it could not be created.
+  // Starts the vision thread ("ff-vision") with these settings; false if it could not be created.
   bool start(const RtSettings& rt);
   // What the vision thread was granted (valid after start()).
   [[nodiscard]] RtReport report() { return thread_.report(); }

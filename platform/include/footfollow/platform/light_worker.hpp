@@ -1,7 +1,7 @@
 #pragma once
 // The light thread: reads the (possibly blocking, sysfs) light sensor every period and publishes
 // the result in a LightStatus. A failed read sets `failed`; a good one clears it and stamps
-// t_last_ok_ns. Normal priority. Thread: start/stop from the owner.
+// t_last_ok_ns. Normal priority, thread name "ff-light". Thread: start/stop from the owner.
 #include <atomic>
 #include <thread>
 

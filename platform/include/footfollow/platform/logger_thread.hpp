@@ -1,7 +1,7 @@
 #pragma once
-// The logger thread: drains a LogRing into a CSV file (non-RT, normal priority). It polls every
-// poll_ms when the ring is empty; stop() drains what is left, writes a final "# dropped=N" line
-// and closes the file. Thread: start/stop from the owning (main) thread.
+// The logger thread ("ff-log"): drains a LogRing into a CSV file (non-RT, normal priority). It
+// polls every poll_ms when the ring is empty; stop() drains what is left, writes a final
+// "# dropped=N" line and closes the file. Thread: start/stop from the owning (main) thread.
 #include <atomic>
 #include <cstdio>
 #include <thread>

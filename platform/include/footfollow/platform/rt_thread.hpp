@@ -4,7 +4,7 @@
 // RLIMIT_MEMLOCK too small, a CPU that does not exist) falls back (SCHED_OTHER, unlocked memory,
 // any CPU) and is reported in RtReport: the caller prints the warning, or refuses to run when
 // real time is required. Thread: makeCurrentThreadRealtime() acts on the calling thread;
-// RtThread starts a new one. Init-time only (allocates).
+// RtThread starts a new one. Init-time only (allocates). The defaults are the control tick's.
 #include <cstddef>
 #include <functional>
 #include <pthread.h>
@@ -18,6 +18,8 @@ struct RtSettings {
   bool lock_memory = true;                 // mlockall(MCL_CURRENT | MCL_FUTURE)
   std::size_t prefault_stack_bytes = 256 * 1024;
   std::size_t stack_bytes = 1024 * 1024;   // RtThread's stack (must exceed the prefault)
+  const char* name = "ff-control";         // thread name (ps, top, /proc/<pid>/task/*/comm);
+                                           // at most 15 characters; nullptr keeps the inherited one
 };
 
 struct RtReport {
@@ -29,6 +31,9 @@ struct RtReport {
   char warning[320] = {};        // empty when everything asked for was granted
   [[nodiscard]] bool complete() const noexcept { return warning[0] == '\0'; }
 };
+
+// Names the calling thread (cut to 15 characters). Best effort: a refusal is ignored.
+void nameCurrentThread(const char* name) noexcept;
 
 // Applies the settings to the calling thread (mlockall is process-wide).
 [[nodiscard]] RtReport makeCurrentThreadRealtime(const RtSettings& s) noexcept;

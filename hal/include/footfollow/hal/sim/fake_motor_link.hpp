@@ -34,7 +34,15 @@ class FakeMotorLink final : public MotorLink {
   void close() override;
 
   void advance(std::int64_t dt_ns) noexcept;  // without a Clock
-  void setLinkDown(bool down) noexcept { link_down_ = down; }
+  // A lost link ends the session as the real links do: the setpoint is zero and the motors are
+  // disabled, so nothing moves again until the caller enables and sends.
+  void setLinkDown(bool down) noexcept {
+    link_down_ = down;
+    if (down) {
+      set_ = {};
+      enabled_ = false;
+    }
+  }
   void failNext(Fault f) noexcept { fail_next_ = f; }
   void setBumpers(std::uint16_t b) noexcept { bumpers_ = b; }
   void setEStop(bool on) noexcept { estop_ = on; }

@@ -22,6 +22,7 @@
 #include "footfollow/hal/sim/world/world_light_sensor.hpp"
 #include "footfollow/hal/sim/world_camera.hpp"
 #include "footfollow/platform/config.hpp"
+#include "footfollow/platform/sim/drives_odometry.hpp"
 
 namespace ff::platform::sim {
 
@@ -45,20 +46,18 @@ class FixedPose final : public hal::world::PoseSource {
   hal::world::Pose2 p_;
 };
 
-// Dead reckoning from the fake CiA 402 drives' position counters (they have no pose of their own).
+// Dead reckoning from the fake CiA 402 drives' position counters (they have no pose of their own),
+// integrated at each query (drives_odometry.hpp, as the lock-step simulator does at each event).
 class DrivesPose final : public hal::world::PoseSource {
  public:
   DrivesPose(const hal::sim::Cia402DriveFake& drives, const hal::cia402::DiffDriveGeometry& g) noexcept
-      : drives_(drives), g_(g) {}
+      : drives_(drives), odo_(g) {}
   [[nodiscard]] hal::world::Pose2 robotPose(std::int64_t) const override;
 
  private:
   const hal::sim::Cia402DriveFake& drives_;
-  hal::cia402::DiffDriveGeometry g_;
   mutable std::mutex mu_;
-  mutable bool have_ = false;
-  mutable std::int32_t left_ = 0, right_ = 0;
-  mutable hal::world::Pose2 pose_{};
+  mutable DrivesOdometry odo_;
 };
 
 class RealtimeWorld {

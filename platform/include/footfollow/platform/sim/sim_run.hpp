@@ -1,12 +1,14 @@
 #pragma once
 // One simulated following run: the robot's own program stack (FollowStack: the firmware adapter,
-// the vision worker, the 50 Hz control loop and its supervisor, the light worker, the ArcosLink)
-// against simulated devices (hal/sim: the world camera, the world light sensor, the fake Pioneer
-// on a pty), under a SimClock. One scheduler thread runs the program's parts in their real order
-// and timing: at each next event (a frame exposure starts, a frame is ready, a light reading is
-// due, a control tick is due) it moves the clock there and runs it; the link's bytes go through
-// the lock-step channel (lockstep_transport.hpp), so the run is a function of its configuration
-// and seed only (bit-identical for the same ones). Each processed frame yields a FrameRecord with
+// the vision worker, the 50 Hz control loop and its supervisor, the light worker, the motor link)
+// against simulated devices (hal/sim: the world camera, the world light sensor, the base: the fake
+// Pioneer on a pty under the ArcosLink, or with motor.transport = "can" two fake CiA 402 drives
+// on a socketpair under the Cia402Link, sim_base.hpp), under a SimClock. One scheduler thread runs
+// the program's parts in their real order and timing: at each next event (a frame exposure
+// starts, a frame is ready, a light reading is due, a control tick is due) it moves the clock
+// there and runs it; the link's traffic goes through a lock-step channel (lockstep_transport.hpp,
+// lockstep_can_bus.hpp), so the run is a function of its configuration and seed only
+// (bit-identical for the same ones). Each processed frame yields a FrameRecord with
 // the ground truth beside what the firmware did; the truth never reaches the program.
 // Thread: one owner. Allocates at create() only (the stack ~6 MB, renderer buffers).
 #include <cstdint>
@@ -16,6 +18,7 @@
 #include "footfollow/core/result.hpp"
 #include "footfollow/follow/follow_state.hpp"
 #include "footfollow/follow/state_machine.hpp"
+#include "footfollow/hal/sim/world/geometry.hpp"
 #include "footfollow/platform/config.hpp"
 #include "footfollow/platform/firmware_output.hpp"
 #include "footfollow/platform/sim/failure_criterion.hpp"
@@ -28,7 +31,8 @@ struct RenderedFrame;
 }  // namespace ff::hal::world
 namespace ff::hal::sim {
 class FakePioneer;
-}
+class Cia402DriveFake;
+}  // namespace ff::hal::sim
 namespace ff::follow {
 class FirmwareStep;
 }
@@ -83,6 +87,8 @@ struct RunSummary {
   std::uint64_t frames = 0, ticks = 0;
   Fault stopReason = Fault::kNone;  // the supervisor's latched reason at the end
   double latencyMean_ms = 0, latencyMax_ms = 0;  // capture -> command tick
+  bool canBus = false;              // the base was CiA 402 drives on CAN (motor.transport = "can")
+  // ARCOS: packets to the base, bytes each way; CAN: frames to the drives, data bytes each way.
   std::uint64_t framesToRobot = 0, bytesToRobot = 0, bytesFromRobot = 0;
   double renderWall_s = 0, visionWall_s = 0, totalWall_s = 0;
 };
@@ -108,7 +114,9 @@ class SimRun {
   [[nodiscard]] const follow::FirmwareStep& firmware() const noexcept;
   [[nodiscard]] const FirmwareOutput& lastOutput() const noexcept;
   [[nodiscard]] const hal::world::World& world() const noexcept;
-  [[nodiscard]] hal::sim::FakePioneer& fake() noexcept;
+  [[nodiscard]] hal::sim::FakePioneer& fake() noexcept;  // the ARCOS base only (contract)
+  [[nodiscard]] hal::sim::Cia402DriveFake* drives() noexcept;  // the CAN base; nullptr over ARCOS
+  [[nodiscard]] hal::world::Pose2 truePose() const noexcept;   // the base's true pose at the last event
   [[nodiscard]] const Config& config() const noexcept;
   [[nodiscard]] std::uint64_t hash() const noexcept;  // running hash of every record and command
 
