@@ -193,8 +193,8 @@ void writeSummaryTxt(const SimRunOptions& o, const SimRunOutcome& r) {
   std::ofstream txt(o.outDir + "/summary.txt");
   char b[2400];
   std::snprintf(b, sizeof b,
-                "footfollow simulated following run: the robot's program (vision step, %.0f Hz control loop, supervisor, ARCOS link "
-                "over a pty) against the simulated world and Pioneer, in lock-step simulated time\n"
+                "footfollow simulated following run: the robot's program (vision step, %.0f Hz control loop, supervisor, %s) "
+                "against the simulated world and base, in lock-step simulated time\n"
                 "configuration: %s\n"
                 "method %s, seed %lld, light profile %s, %.1f simulated s (%llu frames, %llu ticks) in %.1f wall s (%.1fx real time)\n"
                 "result: %s\n"
@@ -206,9 +206,10 @@ void writeSummaryTxt(const SimRunOptions& o, const SimRunOutcome& r) {
                 "lowest-point error: mean %.1f px, sd %.1f px\n"
                 "frame capture -> first control tick that used it: mean %.1f ms, max %.1f ms\n"
                 "criterion: error > X = %.0f px for > Y = %.1f s, or distance > Z = %.1f m, or stopped, or not in FOLLOW by %.0f s\n"
-                "link: %llu ARCOS frames (%llu bytes) to the robot, %llu bytes from it; run hash %016llx\n"
+                "link: %llu %s frames (%llu bytes) to the robot, %llu bytes from it; run hash %016llx\n"
                 "wall time: vision step %.1f s of %.1f s\n%s%s\n",
-                o.cfg.program.rt.tick_hz, files.c_str(), runTag(o), static_cast<long long>(o.cfg.program.sim.seed),
+                o.cfg.program.rt.tick_hz, s.canBus ? "CiA 402 link over CAN to fake drives" : "ARCOS link over a pty to a fake Pioneer",
+                files.c_str(), runTag(o), static_cast<long long>(o.cfg.program.sim.seed),
                 o.cfg.program.sim.light_profile.c_str(), s.simulated_s, static_cast<unsigned long long>(s.frames),
                 static_cast<unsigned long long>(s.ticks), s.totalWall_s, s.totalWall_s > 0 ? s.simulated_s / s.totalWall_s : 0.0,
                 s.followedToEnd ? "followed the person to the end" : (s.failure.failed ? "FAILED" : "did not end in FOLLOW"),
@@ -217,7 +218,7 @@ void writeSummaryTxt(const SimRunOptions& o, const SimRunOutcome& r) {
                 s.minLuxReached, static_cast<unsigned long long>(s.followFrames), r.targetDistance_m, s.distErrMean_m, s.distErrSd_m,
                 s.distErrRms_m, s.distErrMaxAbs_m, s.lpErrMean_px, s.lpErrSd_px, s.latencyMean_ms, s.latencyMax_ms,
                 o.cfg.failure.maxError_px, o.cfg.failure.maxBad_s, o.cfg.failure.maxDistance_m, o.cfg.failure.acquireDeadline_s,
-                static_cast<unsigned long long>(s.framesToRobot), static_cast<unsigned long long>(s.bytesToRobot),
+                static_cast<unsigned long long>(s.framesToRobot), s.canBus ? "CAN" : "ARCOS", static_cast<unsigned long long>(s.bytesToRobot),
                 static_cast<unsigned long long>(s.bytesFromRobot), static_cast<unsigned long long>(r.hash), s.visionWall_s,
                 s.totalWall_s, r.error.empty() ? "" : "error: ", r.error.c_str());
   txt << b;
