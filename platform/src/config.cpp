@@ -2,12 +2,17 @@
 // and finish with checkConfig() (config_check.cpp).
 #include "footfollow/platform/config.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #define TOML_EXCEPTIONS 1
 #include <toml++/toml.h>
 
+#include "footfollow/platform/config_bytes.hpp"
 #include "footfollow/platform/config_schema.hpp"
 
 namespace ff::platform {
@@ -51,6 +56,9 @@ std::optional<ConfigError> applyTable(Config& c, const toml::table& t, const std
 
 // Applies one file's keys on top of c.
 std::optional<ConfigError> applyToml(Config& c, std::string_view text, std::string_view source) {
+  if (const auto bad = checkConfigBytes(text))
+    return ConfigError{"", std::string(source) + ":" + std::to_string(bad->line) + ":" + std::to_string(bad->column) + ": " +
+                               bad->problem};
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -71,12 +79,41 @@ std::optional<ConfigError> applyToml(Config& c, std::string_view text, std::stri
   return std::nullopt;
 }
 
-std::optional<std::string> readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// The file's text, or why it cannot be a config file. Only a regular file of at most
+// kMaxConfigFileBytes: stat() first, so a FIFO is never opened (no blocking), a device
+// (/dev/zero) never read; the read itself stops past the cap (a file that grows, /proc).
+std::expected<std::string, std::string> readFile(const std::string& path) {
+  const auto sys = [&](const char* what) { return std::unexpected(path + ": " + what + ": " + std::strerror(errno)); };
+  const auto tooLarge = [&] { return std::unexpected(path + ": larger than 1 MiB (not a config file)"); };
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return sys("cannot open config file");
+  if (!S_ISREG(st.st_mode)) return std::unexpected(path + ": not a regular file");
+  if (st.st_size > static_cast<off_t>(kMaxConfigFileBytes)) return tooLarge();
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) return sys("cannot open config file");
+  std::string text;
+  std::string why;
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {  // replaced between stat() and open()
+    why = path + ": not a regular file";
+  } else {
+    text.resize(kMaxConfigFileBytes + 1);
+    std::size_t n = 0;
+    while (n < text.size()) {
+      const ssize_t r = ::read(fd, text.data() + n, text.size() - n);
+      if (r < 0 && errno == EINTR) continue;
+      if (r < 0) {
+        why = path + ": cannot read config file: " + std::strerror(errno);
+        break;
+      }
+      if (r == 0) break;
+      n += static_cast<std::size_t>(r);
+    }
+    text.resize(n);
+    if (why.empty() && n > kMaxConfigFileBytes) why = tooLarge().error();
+  }
+  ::close(fd);
+  if (!why.empty()) return std::unexpected(why);
+  return text;
 }
 
 ConfigResult checked(Config c) {
@@ -101,7 +138,7 @@ ConfigResult loadConfigLayers(const std::vector<std::string>& paths) {
   std::string names;
   for (const std::string& p : paths) {
     const auto text = readFile(p);
-    if (!text) return std::unexpected(ConfigError{"", p + ": cannot open config file"});
+    if (!text) return std::unexpected(ConfigError{"", text.error()});
     if (auto e = applyToml(c, *text, p)) return std::unexpected(*e);
     names += (names.empty() ? "" : " + ") + p;
   }

@@ -5,7 +5,7 @@
 // Horizon guard: J is singular at y' = 0. A feature whose virtual y' < min_virtual_y_px (or
 // above the horizon) gives Fault::kNearHorizon and no command; the caller commands zero.
 // Output is unlimited: pass it through control::Limiter.
-// Thread: the control thread (immutable after create()). Deterministic: yes. No allocation.
+// Thread: any (immutable after create(); the program calls it on the vision thread). Deterministic: yes. No allocation.
 #include "footfollow/camera/camera_model.hpp"
 #include "footfollow/control/image_jacobian.hpp"
 #include "footfollow/control/velocity_command.hpp"

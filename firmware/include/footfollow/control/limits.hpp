@@ -12,7 +12,7 @@
 //      previous command straight toward the target as far as the limits allow.
 // Zero-at-once (1, 2, hold()) bypasses the acceleration limits: stopping wins over comfort; the
 // base's own deceleration limit (ARCOS TransDecel/RotDecel) shapes the physical stop.
-// Units: m, s, rad. Thread: the control thread (stateful). Deterministic: yes. No allocation.
+// Units: m, s, rad. Thread: one caller (the vision thread, inside FirmwareStep; stateful). Deterministic: yes. No allocation.
 #include <cstdint>
 
 #include "footfollow/control/velocity_command.hpp"

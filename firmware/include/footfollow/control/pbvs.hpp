@@ -5,7 +5,7 @@
 // With lambda_d = lambda_v and lambda_b = lambda_w this has the same linearisation at the goal as
 // IBVS (docs/control.md), so the two differ only in where their goal lies under model error.
 // Output is unlimited: pass it through control::Limiter.
-// Thread: the control thread (immutable after create()). Deterministic: yes. No allocation.
+// Thread: any (immutable after create(); the program calls it on the vision thread). Deterministic: yes. No allocation.
 #include "footfollow/camera/camera_model.hpp"
 #include "footfollow/control/velocity_command.hpp"
 #include "footfollow/core/result.hpp"

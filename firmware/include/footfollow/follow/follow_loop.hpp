@@ -10,7 +10,8 @@
 //   Motion::kRampDown -> target zero, at the acceleration limits (LOST, low confidence)
 //   Motion::kSearch   -> turn in place toward the side the feet were last seen
 // The command is always finite; a NaN never reaches a wheel.
-// Thread: the control thread. Deterministic: yes. No allocation, no clock, no I/O.
+// Thread: one caller (the program steps it on the vision thread, inside FirmwareStep). Deterministic:
+// yes. No allocation, no clock, no I/O.
 #include <cstdint>
 
 #include "footfollow/camera/camera_model.hpp"

@@ -10,7 +10,7 @@
 //     |  +-- fault / operator stop from any state -------------------------------------+   | near prediction
 //     +----- search timeout -------------------------------------------------------- LOST <-+--+
 // STOPPED is latched: a fault clearing never restarts anything; arm is edge-triggered.
-// Thread: the control thread. Deterministic: yes.
+// Thread: one caller (the vision thread, inside FirmwareStep). Deterministic: yes.
 #include <cstdint>
 
 #include "footfollow/core/result.hpp"
