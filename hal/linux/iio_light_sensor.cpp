@@ -16,20 +16,35 @@ bool exists(const std::string& p) { return ::access(p.c_str(), R_OK) == 0; }
 
 }  // namespace
 
+// Grammar: [+-] digits [. digits] [(e|E) [+-] digits], then only whitespace. Decided cases:
+// "+-5", "--5", "+ 5" (one sign, touching the digits), "5e", "5.", ".5", "" and "nan"/"inf"
+// are rejected: the kernel prints "%d" or "%d.%0Nu" (a sign, digits, a dot with digits), so
+// anything else is a broken driver or a torn read, not a reading.
 std::optional<double> parseIioValue(std::string_view t) noexcept {
   while (!t.empty() && (t.back() == '\n' || t.back() == ' ' || t.back() == '\t' || t.back() == '\r')) t.remove_suffix(1);
-  if (t.empty()) return std::nullopt;
-  // Only plain decimal numbers: from_chars would accept "inf"/"nan"; reject any letter but e/E.
-  for (char c : t) {
-    const bool ok = (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E';
-    if (!ok) return std::nullopt;
+  std::size_t i = 0;
+  const auto digits = [&] {
+    const std::size_t from = i;
+    while (i < t.size() && t[i] >= '0' && t[i] <= '9') ++i;
+    return i > from;
+  };
+  const auto sign = [&] {
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+  };
+  sign();
+  if (!digits()) return std::nullopt;
+  if (i < t.size() && t[i] == '.' && (++i, !digits())) return std::nullopt;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    sign();
+    if (!digits()) return std::nullopt;
   }
+  if (i != t.size()) return std::nullopt;
   std::string_view body = t;
-  if (body.front() == '+') body.remove_prefix(1);
+  if (body.front() == '+') body.remove_prefix(1);  // from_chars takes no '+'
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), v);
-  if (ec != std::errc{} || ptr != body.data() + body.size()) return std::nullopt;
-  if (!(v == v) || v - v != 0.0) return std::nullopt;
+  if (ec != std::errc{} || ptr != body.data() + body.size()) return std::nullopt;  // out of range too
   return v;
 }
 

@@ -1,9 +1,10 @@
 // The byte check before toml++ (see header). A small lexer that knows only what decides where
 // toml++ would look at a character as code: comments, the four string kinds, and the bracket
-// depth that tells a table header from an array. Where a text is bad TOML the lexer's state may
+// stack that tells a table header from an array. Where a text is bad TOML the lexer's state may
 // differ from toml++'s, but toml++ stops at its first error, so only valid prefixes matter.
 #include "footfollow/platform/config_bytes.hpp"
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
@@ -16,6 +17,10 @@ bool isBareKeyChar(char c) {
   return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
 }
 bool isSpace(char c) { return c == ' ' || c == '\t'; }
+// toml++'s is_value_terminator() for ASCII.
+bool isValueTerminator(char c) {
+  return isSpace(c) || (c >= '\n' && c <= '\r') || c == ']' || c == '}' || c == ',' || c == '#';
+}
 
 // Length of the well-formed UTF-8 sequence at s[i] (a byte >= 0x80), 0 if it is not one.
 std::size_t utf8Length(std::string_view s, std::size_t i) {
@@ -51,6 +56,9 @@ class Scanner {
  private:
   std::optional<ConfigByteError> error(const char* problem) const { return ConfigByteError{line_, column_, problem}; }
   const char* code(char c);
+  bool dateThenOneDigit() const;
+  void openString(char quote);
+  void newline();
   const char* tableHeader() const;
   void basic(char c);
   void mlBasic(char c);
@@ -64,7 +72,10 @@ class Scanner {
   std::size_t i_ = 0;
   int line_ = 1, column_ = 1;
   Mode mode_ = Mode::kCode;
-  int depth_ = 0;             // open '[' and '{' of values
+  std::array<char, 256> open_{};  // the open '[' and '{' of values (toml++ nests at most 256)
+  int depth_ = 0;
+  bool value_ = false;        // a value may come next (after '=', in an array), not a key
+  bool in_token_ = false;     // inside a bare value (number, date, boolean)
   bool line_blank_ = true;    // only spaces or tabs so far on this line (code)
   bool header_line_ = false;  // this line holds a table header
   bool escaped_ = false;      // the previous character was a backslash (basic strings)
@@ -77,14 +88,7 @@ std::optional<ConfigByteError> Scanner::run() {
     const char c = s_[i_];
     const auto u = static_cast<std::uint8_t>(c);
     if (c == '\n') {
-      if (mode_ != Mode::kMlBasic && mode_ != Mode::kMlLiteral) mode_ = Mode::kCode;  // single-line strings: toml++ errs
-      if (mode_ == Mode::kMlBasic && escaped_) trimming_ = true;                   // a line-ending backslash
-      line_blank_ = true;
-      header_line_ = false;
-      escaped_ = false;
-      ++line_;
-      column_ = 1;
-      ++i_;
+      newline();
       continue;
     }
     if ((u < 0x20 && c != '\t' && c != '\r') || u == 0x7F) return error("control character (only tab, CR and LF are allowed)");
@@ -106,7 +110,10 @@ std::optional<ConfigByteError> Scanner::run() {
       case Mode::kComment: step(1); break;
       case Mode::kBasic: basic(c); break;
       case Mode::kLiteral:
-        if (c == '\'') mode_ = Mode::kCode;
+        if (c == '\'') {
+          mode_ = Mode::kCode;
+          line_blank_ = false;
+        }
         step(1);
         break;
       case Mode::kMlBasic: mlBasic(c); break;
@@ -121,27 +128,80 @@ std::optional<ConfigByteError> Scanner::run() {
 
 // One ASCII character of code; a problem, or nullptr.
 const char* Scanner::code(char c) {
+  if (in_token_ && !isValueTerminator(c)) {  // quotes and brackets inside a bare value are not code
+    step(1);
+    return nullptr;
+  }
+  in_token_ = false;
+  const bool array = depth_ > 0 && open_[static_cast<std::size_t>(depth_ - 1)] == '[';
   if (c == '#') {
     mode_ = Mode::kComment;
   } else if (c == '"' || c == '\'') {
-    const bool multi = runOf(s_, i_, c) >= 3;
-    mode_ = c == '"' ? (multi ? Mode::kMlBasic : Mode::kBasic) : (multi ? Mode::kMlLiteral : Mode::kLiteral);
-    escaped_ = trimming_ = false;
-    if (multi) {
-      i_ += 2;
-      column_ += 2;
-    }
+    openString(c);
   } else if (c == '[' && line_blank_ && depth_ == 0 && !header_line_) {
     if (const char* p = tableHeader()) return p;
     header_line_ = true;
-  } else if ((c == '[' || c == '{') && !header_line_) {
-    ++depth_;
-  } else if ((c == ']' || c == '}') && !header_line_ && depth_ > 0) {
+  } else if (header_line_) {
+    // the rest of a header line: a key, then only a comment is valid
+  } else if (c == '[' || c == '{') {
+    if (depth_ == static_cast<int>(open_.size())) return "arrays or inline tables nested too deep";
+    open_[static_cast<std::size_t>(depth_++)] = c;
+    value_ = c == '[';
+  } else if ((c == ']' || c == '}') && depth_ > 0) {
+    // toml++ 3.3.0 ASSUMES a value where an array expects one: "[}" and "[1, }" are undefined
+    // behaviour. A closing bracket of the other kind is never valid TOML: rejected.
+    if (open_[static_cast<std::size_t>(depth_ - 1)] != (c == ']' ? '[' : '{')) return "mismatched bracket";
     --depth_;
+    value_ = true;
+  } else if (c == ',') {
+    value_ = array;
+  } else if (c == '=' && !value_) {
+    value_ = true;
+  } else if (value_ && !isValueTerminator(c)) {
+    in_token_ = true;  // toml++ scans a number, date or boolean up to a value terminator
+    if (dateThenOneDigit()) return "a date followed by a space and one digit";
   }
   if (!isSpace(c) && c != '\r') line_blank_ = false;
   step(1);
   return nullptr;
+}
+
+// At the start of a bare value: "1979-05-27 1" then a terminator. toml++ 3.3.0 reads a date,
+// a space and a digit as the start of a date-time and then ASSUMES more characters (an
+// assertion). Never valid TOML; checked as: digit after a space after digits, '-' or '_'.
+bool Scanner::dateThenOneDigit() const {
+  if (s_[i_] < '0' || s_[i_] > '9' || i_ < 2 || s_[i_ - 1] != ' ') return false;
+  if (i_ + 1 < s_.size() && !isValueTerminator(s_[i_ + 1])) return false;
+  std::size_t j = i_ - 1;
+  const auto datey = [](char k) { return (k >= '0' && k <= '9') || k == '-' || k == '_'; };
+  if (!datey(s_[j - 1])) return false;
+  while (j > 0 && datey(s_[j - 1])) --j;
+  return j == 0 || isValueTerminator(s_[j - 1]) || s_[j - 1] == '=' || s_[j - 1] == '[';
+}
+
+void Scanner::openString(char quote) {
+  const bool multi = runOf(s_, i_, quote) >= 3;
+  mode_ = quote == '"' ? (multi ? Mode::kMlBasic : Mode::kBasic) : (multi ? Mode::kMlLiteral : Mode::kLiteral);
+  escaped_ = trimming_ = false;
+  if (multi) {
+    i_ += 2;
+    column_ += 2;
+  }
+}
+
+void Scanner::newline() {
+  if (mode_ != Mode::kMlBasic && mode_ != Mode::kMlLiteral) {
+    mode_ = Mode::kCode;  // a comment ends; a single-line string here is an error in toml++
+    in_token_ = false;
+    if (depth_ == 0) value_ = false;
+  }
+  if (mode_ == Mode::kMlBasic && escaped_) trimming_ = true;  // a line-ending backslash
+  line_blank_ = true;
+  header_line_ = false;
+  escaped_ = false;
+  ++line_;
+  column_ = 1;
+  ++i_;
 }
 
 // At a table header's '['. toml++ 3.3.0 skips "[", spaces or tabs, an optional second "[" and
@@ -162,7 +222,10 @@ const char* Scanner::tableHeader() const {
 void Scanner::basic(char c) {
   if (escaped_) escaped_ = false;
   else if (c == '\\') escaped_ = true;
-  else if (c == '"') mode_ = Mode::kCode;
+  else if (c == '"') {
+    mode_ = Mode::kCode;
+    line_blank_ = false;
+  }
   step(1);
 }
 
@@ -189,7 +252,10 @@ void Scanner::mlBasic(char c) {
 // fewer are content. toml++ reads at most 5; a sixth is code again (and a syntax error).
 void Scanner::closeMultiLine(char quote) {
   const std::size_t n = runOf(s_, i_, quote);
-  if (n >= 3) mode_ = Mode::kCode;
+  if (n >= 3) {
+    mode_ = Mode::kCode;
+    line_blank_ = false;
+  }
   const std::size_t take = n > 5 ? 5 : n;
   i_ += take;
   column_ += static_cast<int>(take);

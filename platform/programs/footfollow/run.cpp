@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <thread>
 
 #include "devices.hpp"
@@ -89,16 +90,27 @@ bool reportRt(const Config& cfg, const char* what, const platform::RtReport& rep
   return !cfg.rt.required;
 }
 
-void superviseUntilStop(const Config& cfg, Devices& d, platform::HwWatchdog& watchdog) {
+// A log write error (disk full, card pulled) is printed once; the robot keeps driving: the log
+// is a record, not a safety function (docs/platform.md, "Log write errors").
+void reportLogFailure(const Config& cfg, const platform::LoggerThread& logger, bool& reported) {
+  if (reported || !logger.failed()) return;
+  reported = true;
+  std::fprintf(stderr, "footfollow: WARNING: log '%s' write failed (%s): logging stopped, the robot keeps driving\n",
+               cfg.log.csv_path.c_str(), std::strerror(logger.errorNumber()));
+}
+
+void superviseUntilStop(const Config& cfg, Devices& d, platform::HwWatchdog& watchdog, const platform::LoggerThread& logger) {
   using clk = std::chrono::steady_clock;
   const auto t0 = clk::now();
   auto next_report = t0 + std::chrono::milliseconds(cfg.log.perf_period_ms);
   auto next_kick = t0;
   Fault last_reason = Fault::kNone;
+  bool log_failure_reported = false;
   platform::ControlLoop& loop = g_stack.control();
   while (g_stack.controlRunning()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const auto now = clk::now();
+    reportLogFailure(cfg, logger, log_failure_reported);
     if (platform::takeRearmRequest()) {
       g_stack.step().rearm();
       loop.requestRearm();
@@ -166,7 +178,7 @@ int run(const Config& cfg) {
   platform::LoggerThread logger;
   if (!cfg.log.csv_path.empty()) {
     if (auto s = logger.start(g_stack.log(), cfg.log.csv_path.c_str()); !s) {
-      std::fprintf(stderr, "footfollow: cannot write log '%s'\n", cfg.log.csv_path.c_str());
+      std::fprintf(stderr, "footfollow: cannot write log '%s': %s\n", cfg.log.csv_path.c_str(), std::strerror(logger.errorNumber()));
       d.link().close();
       return 1;
     }
@@ -194,7 +206,7 @@ int run(const Config& cfg) {
   } else {
     std::fprintf(stderr, "footfollow: control loop at %.0f Hz\n", cfg.rt.tick_hz);
   }
-  superviseUntilStop(cfg, d, watchdog);
+  superviseUntilStop(cfg, d, watchdog, logger);
   // ---- Clean shutdown: zero, ENABLE 0, CLOSE, close the port.
   g_stack.stopThreads();
   g_stack.control().finish();

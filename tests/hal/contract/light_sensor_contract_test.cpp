@@ -243,6 +243,31 @@ TEST(IioParse, AcceptsSysfsNumberFormats) {
   EXPECT_FALSE(parseIioValue(" 1"));
 }
 
+// One sign, touching the digits; digits on both sides of a dot; digits after an exponent. The
+// kernel prints "%d" or "%d.%0Nu", so anything looser is a broken driver or a torn read.
+TEST(IioParse, RejectsASecondSignAndOtherNearNumbers) {
+  EXPECT_FALSE(parseIioValue("+-5"));
+  EXPECT_FALSE(parseIioValue("-+5"));
+  EXPECT_FALSE(parseIioValue("--5"));
+  EXPECT_FALSE(parseIioValue("++5"));
+  EXPECT_FALSE(parseIioValue("+ 5"));
+  EXPECT_FALSE(parseIioValue("5e"));
+  EXPECT_FALSE(parseIioValue("5e+"));
+  EXPECT_FALSE(parseIioValue("5e+-1"));
+  EXPECT_FALSE(parseIioValue("5."));
+  EXPECT_FALSE(parseIioValue(".5"));
+  EXPECT_FALSE(parseIioValue("+"));
+  EXPECT_FALSE(parseIioValue("-"));
+  EXPECT_FALSE(parseIioValue("\n"));
+  EXPECT_FALSE(parseIioValue("nan"));
+  EXPECT_FALSE(parseIioValue("-inf"));
+  EXPECT_FALSE(parseIioValue("1e999"));  // overflow
+  EXPECT_FALSE(parseIioValue("1-2"));
+  EXPECT_EQ(parseIioValue("-0.500000\n"), -0.5);
+  EXPECT_EQ(parseIioValue("12.000000001"), 12.000000001);
+  EXPECT_EQ(parseIioValue("2E-1"), 0.2);
+}
+
 TEST_F(IioLightSensorBackend, PollerPublishesLatestAndReportsFailedAndStale) {
   tree_.addDevice(0, "bh1750");
   tree_.write(0, "in_illuminance_input", "250\n");

@@ -36,7 +36,8 @@ struct ImageView {
   [[nodiscard]] const std::uint8_t* row(int y) const noexcept { return data + static_cast<std::ptrdiff_t>(y) * stride_bytes; }
   [[nodiscard]] bool valid() const noexcept {
     return data != nullptr && width_px > 0 && height_px > 0 &&
-           stride_bytes >= width_px * bytesPerPixel(format) && (format != PixelFormat::kYuyv || width_px % 2 == 0);
+           std::int64_t{stride_bytes} >= std::int64_t{width_px} * bytesPerPixel(format) &&  // 64-bit: no overflow
+           (format != PixelFormat::kYuyv || width_px % 2 == 0);
   }
 };
 
