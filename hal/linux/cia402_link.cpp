@@ -196,12 +196,11 @@ Status Cia402Link::enableMotors(bool on) {
   for (;;) {
     const std::uint16_t cl = nextControlwordTowardsEnabled(drive_[0].state, last_cw_[0]);
     const std::uint16_t cr = nextControlwordTowardsEnabled(drive_[1].state, last_cw_[1]);
-    const std::uint32_t seen0 = drive_[0].tpdo1_count, seen1 = drive_[1].tpdo1_count;
     if (auto s = sendBoth(cl, cr, 0, 0); !s) return s;
-    // Wait for both drives' status after this step (TPDO1 on the SYNC), at most 10 ms: a drive
-    // that answers at once costs no time, so an enable fits in a control tick.
+    // A whole 10 ms slice per step: a TPDO1 already in flight (answering an earlier SYNC) must
+    // not be taken for this step's answer.
     const std::int64_t slice_end = clock_.now_ns() + 10 * kMsToNs;
-    while (clock_.now_ns() < slice_end && (drive_[0].tpdo1_count == seen0 || drive_[1].tpdo1_count == seen1)) {
+    while (clock_.now_ns() < slice_end) {
       auto rx = bus_.receive(kPollSliceMs);
       if (rx) handle(*rx, clock_.now_ns());
       else if (rx.error() == Fault::kIo) return fail(Fault::kIo);

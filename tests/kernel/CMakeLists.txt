@@ -1,7 +1,9 @@
 # Kernel-in-the-loop: boots Debian's kernel under qemu-system-x86_64 (TCG) with an initramfs of
 # busybox, the vcan/can-raw/vivid modules and ff_kernel_hal_tests (statically linked), which runs
 # the HAL contract suites against vivid (/dev/video0) and vcan0 plus the figures test, and
-# ff_kernel_firmware_latency (dynamic, with its libraries), which runs FirmwareStep on vivid frames.
+# ff_kernel_firmware_latency (dynamic, with its libraries), which runs FirmwareStep on vivid frames,
+# and a guest step (can_program_step.sh) that runs the footfollow program with motor.transport =
+# "can" on vcan0 against ff_kernel_fake_drives.
 # See docs/kernel-tests.md. Skipped (SKIP_RETURN_CODE 77) when qemu, busybox-static, cpio, kmod
 # or the kernel package are unavailable.
 if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
@@ -51,8 +53,25 @@ add_executable(ff_kernel_firmware_latency ${CMAKE_CURRENT_SOURCE_DIR}/firmware_l
 # hwy::hwy: it prints the Highway target (the firmware keeps Highway private).
 target_link_libraries(ff_kernel_firmware_latency PRIVATE footfollow::firmware footfollow::hal_linux hwy::hwy footfollow::flags)
 
+# Two CiA 402 drives (Cia402DriveFake) on a raw socket, for the footfollow program over vcan0;
+# static like the HAL tests, with the fake compiled in.
+add_executable(ff_kernel_fake_drives ${CMAKE_CURRENT_SOURCE_DIR}/fake_drives_main.cpp
+                                     ${PROJECT_SOURCE_DIR}/hal/sim/cia402_drive_fake.cpp)
+target_include_directories(ff_kernel_fake_drives PRIVATE ${PROJECT_SOURCE_DIR}/hal/include ${PROJECT_SOURCE_DIR}/firmware/include)
+add_dependencies(ff_kernel_fake_drives ff_hal_linux ff_hal ff_fw_core)
+target_link_libraries(ff_kernel_fake_drives PRIVATE $<TARGET_FILE:ff_hal_linux> $<TARGET_FILE:ff_hal>
+                      $<TARGET_FILE:ff_fw_core> footfollow::flags Threads::Threads)
+target_link_options(ff_kernel_fake_drives PRIVATE -static)
+
+# The footfollow program (dynamic) and the drives fake are carried, not run as tests: the guest
+# step can_program_step.sh runs them (only when the platform, hence the program, is built).
+set(ff_kernel_program_step)
+if(TARGET footfollow)
+  set(ff_kernel_program_step --carry $<TARGET_FILE:footfollow> --carry $<TARGET_FILE:ff_kernel_fake_drives>
+                             --step ${CMAKE_CURRENT_SOURCE_DIR}/can_program_step.sh)
+endif()
 add_test(NAME kernel_in_the_loop
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-kernel-tests
-                 --work ${CMAKE_CURRENT_BINARY_DIR}/initramfs
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/initramfs ${ff_kernel_program_step}
                  $<TARGET_FILE:ff_kernel_hal_tests> $<TARGET_FILE:ff_kernel_firmware_latency>)
 set_tests_properties(kernel_in_the_loop PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE LABELS "hal;kernel")

@@ -1,19 +1,25 @@
 // Kernel-in-the-loop helper: two CiA 402 drives (hal::sim::Cia402DriveFake, nodes 1 and 2, its
 // own thread) on a raw SocketCAN socket, for the footfollow program to drive over vcan.
 //   ff_kernel_fake_drives --interface vcan0 [--seconds S] [--expect-v-mps V] [--ready FILE]
+//                         [--rt-priority P]
 // Runs until S seconds (default 60) have passed or SIGTERM/SIGINT arrives, sampling the drives'
-// status every 2 ms (peak target and actual velocity, whether the actual velocity reached a
+// status every 5 ms (peak target and actual velocity, whether the actual velocity reached a
 // non-zero target), then prints FF-FIGURE lines. --ready: a file created once the drives are
-// powered on (the guest script waits for it before starting footfollow).
+// powered on (the guest script waits for it before starting footfollow). --rt-priority (default
+// 90, 0 = leave the policy alone): SCHED_FIFO for the whole process, above footfollow's threads,
+// because real drives are separate hardware: on the guest's one CPU, footfollow's SCHED_FIFO
+// threads would otherwise starve the fake's heartbeats and TPDOs (the link then reports lost).
 // With --expect-v-mps V it checks, and exits 1 if any fails: both drives got RPDOs and SYNCs;
 // the peak target equals wheelCountsFromTwist(default DiffDriveGeometry, V, 0) within 1 %; the
 // actual velocity reached that target; at the end the target is 0, the velocity 0 and the
 // drive not Operation Enabled (the program's shutdown: quick stop, NMT pre-operational).
 // Real time (LinuxClock); timing is reported, never judged. Host test code, not firmware.
+#include <sched.h>
 #include <signal.h>
 
 #include <atomic>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -40,6 +46,7 @@ struct Args {
   double seconds = 60.0;
   double expect_v_mps = std::nan("");
   std::string ready;
+  int rt_priority = 90;
 };
 
 bool parseArgs(int argc, char** argv, Args& a) {
@@ -50,6 +57,7 @@ bool parseArgs(int argc, char** argv, Args& a) {
     else if (s == "--seconds" && has_value) a.seconds = std::atof(argv[++i]);
     else if (s == "--expect-v-mps" && has_value) a.expect_v_mps = std::atof(argv[++i]);
     else if (s == "--ready" && has_value) a.ready = argv[++i];
+    else if (s == "--rt-priority" && has_value) a.rt_priority = std::atoi(argv[++i]);
     else if (s.rfind("--gtest", 0) == 0) continue;  // the harness passes gtest flags to every program
     else return false;
   }
@@ -123,8 +131,17 @@ int main(int argc, char** argv) {
   Args a;
   if (!parseArgs(argc, argv, a)) {
     std::fprintf(stderr,
-                 "usage: ff_kernel_fake_drives --interface IF [--seconds S] [--expect-v-mps V] [--ready FILE]\n");
+                 "usage: ff_kernel_fake_drives --interface IF [--seconds S] [--expect-v-mps V] [--ready FILE] "
+                 "[--rt-priority P]\n");
     return 2;
+  }
+  if (a.rt_priority > 0) {
+    // Before start(): the drives' thread inherits the policy.
+    sched_param sp{};
+    sp.sched_priority = a.rt_priority;
+    if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
+      std::printf("fake_drives: WARNING: SCHED_FIFO %d refused (%s); the drives may be starved\n", a.rt_priority,
+                  std::strerror(errno));
   }
   struct sigaction sa{};
   sa.sa_handler = onSignal;
@@ -142,14 +159,15 @@ int main(int argc, char** argv) {
   if (!a.ready.empty()) {
     if (std::FILE* f = std::fopen(a.ready.c_str(), "w"); f != nullptr) std::fclose(f);
   }
-  std::printf("fake_drives: nodes 1 and 2 on %s for up to %.0f s\n", a.interface.c_str(), a.seconds);
+  std::printf("fake_drives: nodes 1 and 2 on %s for up to %.0f s, scheduling %s\n", a.interface.c_str(), a.seconds,
+              sched_getscheduler(0) == SCHED_FIFO ? "SCHED_FIFO" : "normal");
   std::fflush(stdout);
 
   DriveTrace tr[2];
   const std::int64_t t0_ns = ff::kernel_test::clockNs(CLOCK_MONOTONIC);
   double t_s = 0.0;
   while (!g_stop.load() && t_s < a.seconds) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
     t_s = static_cast<double>(ff::kernel_test::clockNs(CLOCK_MONOTONIC) - t0_ns) * 1e-9;
     for (int i = 0; i < 2; ++i) sample(drives.status(i), t_s, tr[i]);
   }

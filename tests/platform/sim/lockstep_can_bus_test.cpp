@@ -98,9 +98,9 @@ TEST(LockstepCanBus, MasterStartsEnablesAndDrivesOnOneThreadTheSameWayEveryTime)
   // The open waits for an Operational heartbeat (the drives send one every 100 ms): simulated time.
   EXPECT_GE(ta.t_open_ns, 100 * kMs);
   EXPECT_LE(ta.t_open_ns, 1000 * kMs);
-  // The enable steps are each acknowledged at once by the stepped drives: no simulated time passes.
-  EXPECT_GE(ta.t_enabled_ns, ta.t_open_ns);
-  EXPECT_LT(ta.t_enabled_ns - ta.t_open_ns, 30 * kMs);
+  // The enable sequence: three controlword steps of one 10 ms slice each, in simulated time.
+  EXPECT_GT(ta.t_enabled_ns, ta.t_open_ns);
+  EXPECT_LE(ta.t_enabled_ns - ta.t_open_ns, 40 * kMs);
   EXPECT_EQ(ta.t_open_ns, tb.t_open_ns);
   EXPECT_EQ(ta.t_enabled_ns, tb.t_enabled_ns);
   EXPECT_EQ(ta.to, tb.to);

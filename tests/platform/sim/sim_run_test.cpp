@@ -153,9 +153,9 @@ TEST(SimRun, HprimeFollowsInBrightLight) {
 // ControlLoop::begin() sets the first deadline one period ahead, then Cia402Link::enableMotors(true)
 // takes 30 ms (three 10 ms slices), so the first tick runs 10 ms late and the supervisor latches
 // kTickJitter, as it would on the robot. Pinned here; the runs below admit that one late tick.
-// The CiA 402 enable sequence (three controlword steps, each acknowledged by the drives' TPDO1)
-// ends before the control loop's schedule starts, so the first tick is on time with the robot's
-// own 5 ms tolerance (the supervisor would latch tick_jitter otherwise).
+// The CiA 402 enable sequence (three controlword steps of 10 ms) ends before the control loop's
+// schedule starts, so the first tick is on time with the robot's own 5 ms tolerance (the
+// supervisor would latch tick_jitter otherwise).
 TEST(SimRunCan, FirstTicksAreOnTimeAfterTheEnableSequence) {
   std::string why;
   auto s = SimRun::create(shortRun(3, 1.5, "can"), &why);
