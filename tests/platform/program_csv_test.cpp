@@ -32,17 +32,7 @@ double num(const std::string& s) {
   return end != s.c_str() && *end == '\0' ? v : std::nan("");
 }
 
-class ProgramCsv : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (!programBuilt()) GTEST_SKIP() << "footfollow not built at " << programPath();
-    ASSERT_TRUE(fake_.openPty().has_value());
-    ASSERT_TRUE(fake_.startThread(clock_).has_value());
-  }
-  void TearDown() override { fake_.stopThread(); }
-  ff::hal::LinuxClock clock_;
-  ff::hal::sim::FakePioneer fake_;
-};
+class ProgramCsv : public ProgramWithFake {};
 
 TEST_F(ProgramCsv, FrameRowsCarryFeatureStateAndLight) {
   // The 50 Hz tick (faster than the camera: every frame gets its row). A timing stop on a loaded

@@ -20,6 +20,9 @@
 #include <utility>
 #include <vector>
 
+#include "footfollow/hal/linux/linux_clock.hpp"
+#include "footfollow/hal/sim/fake_pioneer.hpp"
+
 namespace fftest::program {
 
 using namespace std::chrono_literals;
@@ -200,5 +203,19 @@ inline std::string writeBenchConfig(const std::string& tag, const std::string& d
     << extra;
   return path;
 }
+
+// A test that runs the built footfollow against a fake Pioneer on a pty owned by the test
+// (threaded, on the real clock); skipped when the program is not built.
+class ProgramWithFake : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!programBuilt()) GTEST_SKIP() << "footfollow not built at " << programPath();
+    ASSERT_TRUE(fake_.openPty().has_value());
+    ASSERT_TRUE(fake_.startThread(clock_).has_value());
+  }
+  void TearDown() override { fake_.stopThread(); }
+  ff::hal::LinuxClock clock_;
+  ff::hal::sim::FakePioneer fake_;
+};
 
 }  // namespace fftest::program

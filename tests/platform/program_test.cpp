@@ -29,14 +29,8 @@ std::string writeConfig(const std::string& tag, const std::string& device, const
   return writeBenchConfig(tag, device, "constant", Timing::kLoose, extra);
 }
 
-class Program : public ::testing::Test {
+class Program : public ProgramWithFake {
  protected:
-  void SetUp() override {
-    if (!programBuilt()) GTEST_SKIP() << "footfollow not built at " << programPath();
-    ASSERT_TRUE(fake_.openPty().has_value());
-    ASSERT_TRUE(fake_.startThread(clock_).has_value());
-  }
-  void TearDown() override { fake_.stopThread(); }
   bool waitMoving(std::chrono::milliseconds timeout) {
     const auto end = std::chrono::steady_clock::now() + timeout;
     while (std::chrono::steady_clock::now() < end) {
@@ -53,8 +47,6 @@ class Program : public ::testing::Test {
                   t.open, t.motors_enabled, t.v_set_mps, t.v_mps, t.packets_rx, t.opens, t.watchdog_trips);
     return buf;
   }
-  ff::hal::LinuxClock clock_;
-  ff::hal::sim::FakePioneer fake_;
 };
 
 TEST_F(Program, SigtermShutsDownCleanly) {

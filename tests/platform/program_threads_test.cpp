@@ -85,17 +85,7 @@ const ThreadInfo* named(const std::vector<ThreadInfo>& ts, const std::string& na
   return found;
 }
 
-class ProgramThreads : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (!programBuilt()) GTEST_SKIP() << "footfollow not built at " << programPath();
-    ASSERT_TRUE(fake_.openPty().has_value());
-    ASSERT_TRUE(fake_.startThread(clock_).has_value());
-  }
-  void TearDown() override { fake_.stopThread(); }
-  ff::hal::LinuxClock clock_;
-  ff::hal::sim::FakePioneer fake_;
-};
+class ProgramThreads : public ProgramWithFake {};
 
 TEST_F(ProgramThreads, VisionRunsFifoBelowTheControlTick) {
   const std::string rt = "priority = " + std::to_string(kTickPriority) + "\nvision_priority = " + std::to_string(kVisionPriority) + "\n";

@@ -123,30 +123,50 @@ TEST(SimRun, SupervisorStopsTheSimulatedRobotLikeTheRealOne) {
 
 // In constant bright light H' follows the person through acquisition, the turn and the walk-off:
 // no failure, and the robot drives after the person.
-TEST(SimRun, HprimeFollowsInBrightLight) {
-  SimRunConfig c = shortRun(3, 20.0);
-  c.program.sim.light_profile = "constant";  // 27.4 lx everywhere
+struct BrightRun {
+  RunSummary sum{};
+  double maxDist_m = 0.0, driven_m = 0.0, maxOdomGap_m = 0.0;
+  bool can = false;
+};
+
+// Runs c in constant bright light (27.4 lx everywhere) and measures the follow.
+void runInBrightLight(SimRunConfig c, BrightRun& out) {
+  c.program.sim.light_profile = "constant";
   std::string why;
   auto s = SimRun::create(c, &why);
   ASSERT_TRUE(s.has_value()) << why;
-  double maxDist = 0.0, startX = 0.0;
+  out.can = (*s)->drives() != nullptr;
+  double startX = 0.0;
   bool first = true;
   while (!(*s)->done()) {
     auto r = (*s)->step();
-    ASSERT_TRUE(r.has_value());
+    ASSERT_TRUE(r.has_value()) << faultName(r.error());
+    const double gx = r->odomX_m - r->trueX_m, gy = r->odomY_m - r->trueY_m;
+    out.maxOdomGap_m = std::max(out.maxOdomGap_m, std::max(gx < 0 ? -gx : gx, gy < 0 ? -gy : gy));
     if (r->state == follow::State::kFollow) {
       if (first) startX = r->trueX_m;
       first = false;
-      if (r->distance_m > maxDist) maxDist = r->distance_m;
+      if (r->distance_m > out.maxDist_m) out.maxDist_m = r->distance_m;
     }
   }
-  const RunSummary sum = (*s)->summary();
-  EXPECT_GE(sum.failure.firstFollow_s, 0.0);
-  EXPECT_FALSE(sum.failure.failed) << failureReasonName(sum.failure.reason) << " at " << sum.failure.failT_s << " s";
-  EXPECT_EQ(sum.stopReason, Fault::kNone) << faultName(sum.stopReason);
-  EXPECT_LT(maxDist, c.failure.maxDistance_m);
-  EXPECT_GT(sum.followFrames, 100u);
-  EXPECT_GT((*s)->fake().truth().x_m - startX, 2.0) << "the robot did not drive after the person";
+  out.sum = (*s)->summary();
+  out.driven_m = (*s)->truePose().x_m - startX;
+}
+
+void expectFollowed(const BrightRun& b, const SimRunConfig& c) {
+  EXPECT_GE(b.sum.failure.firstFollow_s, 0.0);
+  EXPECT_FALSE(b.sum.failure.failed) << failureReasonName(b.sum.failure.reason) << " at " << b.sum.failure.failT_s << " s";
+  EXPECT_EQ(b.sum.stopReason, Fault::kNone) << faultName(b.sum.stopReason);
+  EXPECT_LT(b.maxDist_m, c.failure.maxDistance_m);
+  EXPECT_GT(b.sum.followFrames, 100u);
+  EXPECT_GT(b.driven_m, 2.0) << "the robot did not drive after the person";
+}
+
+TEST(SimRun, HprimeFollowsInBrightLight) {
+  const SimRunConfig c = shortRun(3, 20.0);
+  BrightRun b;
+  ASSERT_NO_FATAL_FAILURE(runInBrightLight(c, b));
+  expectFollowed(b, c);
 }
 
 // Over CAN the first control tick is late with the robot's tick tolerance (5 ms):
@@ -197,34 +217,13 @@ TEST(SimRunCan, SameSeedSameRunByteForByteDifferentSeedDifferentRun) {
 // H' follows in bright light over CAN as over ARCOS; the base's true pose is the drives' dead
 // reckoning, which the link's own odometry (from the TPDO2 it last read) stays close to.
 TEST(SimRunCan, HprimeFollowsInBrightLight) {
-  SimRunConfig c = canRun(3, 20.0);
-  c.program.sim.light_profile = "constant";  // 27.4 lx everywhere
-  std::string why;
-  auto s = SimRun::create(c, &why);
-  ASSERT_TRUE(s.has_value()) << why;
-  ASSERT_NE((*s)->drives(), nullptr);
-  double maxDist = 0.0, startX = 0.0, maxOdomGap_m = 0.0;
-  bool first = true;
-  while (!(*s)->done()) {
-    auto r = (*s)->step();
-    ASSERT_TRUE(r.has_value()) << faultName(r.error());
-    const double gx = r->odomX_m - r->trueX_m, gy = r->odomY_m - r->trueY_m;
-    maxOdomGap_m = std::max(maxOdomGap_m, std::max(gx < 0 ? -gx : gx, gy < 0 ? -gy : gy));
-    if (r->state == follow::State::kFollow) {
-      if (first) startX = r->trueX_m;
-      first = false;
-      if (r->distance_m > maxDist) maxDist = r->distance_m;
-    }
-  }
-  const RunSummary sum = (*s)->summary();
-  EXPECT_GE(sum.failure.firstFollow_s, 0.0);
-  EXPECT_FALSE(sum.failure.failed) << failureReasonName(sum.failure.reason) << " at " << sum.failure.failT_s << " s";
-  EXPECT_EQ(sum.stopReason, Fault::kNone) << faultName(sum.stopReason);
-  EXPECT_LT(maxDist, c.failure.maxDistance_m);
-  EXPECT_GT(sum.followFrames, 100u);
-  EXPECT_GT((*s)->truePose().x_m - startX, 2.0) << "the robot did not drive after the person";
+  const SimRunConfig c = canRun(3, 20.0);
+  BrightRun b;
+  ASSERT_NO_FATAL_FAILURE(runInBrightLight(c, b));
+  ASSERT_TRUE(b.can);
+  expectFollowed(b, c);
   // One SYNC period (20 ms) at the P3-DX's top speed (1.2 m/s) is 2.4 cm.
-  EXPECT_LT(maxOdomGap_m, 0.03);
+  EXPECT_LT(b.maxOdomGap_m, 0.03);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 // struct to read it), so there is one default per parameter. The platform's config loader, its
 // key listing, the tool's --set and docs/config.md are all visitors (platform/src/config*.cpp).
 // Field types a visitor must handle: bool, integral types, float, double, enums (with choices:
-// the i-th name is static_cast<E>(i)), and, in platform sections only, std::string.
+// the i-th name is static_cast<E>(i)), and, in platform sections only, owned strings.
 // Pure: no allocation, no OS, no strings beyond const char*. Thread: any. Deterministic: n/a.
 
 namespace ff::param {
