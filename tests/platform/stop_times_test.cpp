@@ -4,6 +4,7 @@
 // right after it in the same tick. Prints a table of the measured stop times.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -89,20 +90,24 @@ class StopTimes : public ::testing::Test {
     cfg_.tick_period_ns = kPeriod_ns;
     // Wider than the 5 ms default so a CI box without SCHED_FIFO does not stop on jitter before
     // the fault under test is injected (the LateTick case oversleeps past this).
-    cfg_.tick_tolerance_ns = 12 * kMs;
+    cfg_.tick_tolerance_ns = 18 * kMs;  // < the 20 ms period; holds beside a CPU hog (measured)
     loop_ = std::make_unique<ControlLoop>(w, cfg_);
     // Let the first frame through before the loop starts.
     std::this_thread::sleep_for(std::chrono::milliseconds(60));
-    ASSERT_TRUE(loop_->begin().has_value());
     RtSettings rt;
     rt.priority = 80;
+    // As the program (FollowStack::startThreads): begin() on the RT thread after its set-up
+    // (mlockall of a large test process can take tens of ms on a loaded machine), so the first
+    // deadline is not already late.
     ASSERT_TRUE(rt_.start(rt, [this] {
       clock_.loop_thread = std::this_thread::get_id();
+      began_.store(loop_->begin().has_value());
       loop_->run();
     }));
     const RtReport rep = rt_.report();
     if (!rep.complete()) std::fprintf(stderr, "[stop_times] RT warning: %s\n", rep.warning);
     std::this_thread::sleep_for(std::chrono::milliseconds(400));
+    ASSERT_TRUE(began_.load()) << "ENABLE 1 failed (or not yet run)";
     ASSERT_EQ(loop_->stopReason(), Fault::kNone) << faultName(loop_->stopReason());
     ASSERT_GT(link_.nonZeroSendsAfter(0), 10) << "the robot should be moving before the fault";
   }
@@ -150,6 +155,7 @@ class StopTimes : public ::testing::Test {
   TripleBuffer<hal::MotorState> motor_state_;
   SupervisorConfig cfg_;
   std::atomic<bool> quit_{false};
+  std::atomic<bool> began_{false};  // ControlLoop::begin() succeeded on the RT thread
   std::unique_ptr<LightWorker> light_worker_;
   std::unique_ptr<FrameWorker> frames_;
   std::unique_ptr<ControlLoop> loop_;
@@ -207,9 +213,9 @@ TEST_F(StopTimes, EStop) {
 
 TEST_F(StopTimes, LateTick) {
   start();
-  clock_.oversleep_ns = 15 * kMs;  // tolerance 12 ms
+  clock_.oversleep_ns = 24 * kMs;  // tolerance 18 ms
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  finish("tick late by 15 ms (tolerance 12 ms)", Fault::kTickJitter, clock_.t_late_deadline_ns.load() + cfg_.tick_tolerance_ns);
+  finish("tick late by 24 ms (tolerance 18 ms)", Fault::kTickJitter, clock_.t_late_deadline_ns.load() + cfg_.tick_tolerance_ns);
 }
 
 TEST_F(StopTimes, Sigint) {
