@@ -73,7 +73,7 @@ bool Devices::buildLink(const platform::Config& c, std::string* why) {
 
 bool Devices::buildCamera(const platform::Config& c, std::string* why) {
   if (c.camera.backend == "sim") {
-    auto w = platform::sim::RealtimeWorld::create(c, clock(), *pose_, why);
+    auto w = platform::sim::WorldDevices::create(c, clock(), *pose_, why);
     if (!w) return false;
     world_ = std::move(*w);
     camera_ = &world_->camera();
@@ -93,7 +93,7 @@ bool Devices::buildLight(const platform::Config& c, std::string* why) {
   if (c.light.backend == "none") return true;
   if (c.light.backend == "sim") {
     if (!world_) {
-      auto w = platform::sim::RealtimeWorld::create(c, clock(), *pose_, why);
+      auto w = platform::sim::WorldDevices::create(c, clock(), *pose_, why);
       if (!w) return false;
       world_ = std::move(*w);
     }

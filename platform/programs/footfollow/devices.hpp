@@ -25,7 +25,7 @@
 #include "footfollow/hal/sim/fake_pioneer.hpp"
 #include "footfollow/platform/config.hpp"
 #include "footfollow/platform/offset_clock.hpp"
-#include "footfollow/platform/sim/realtime_world.hpp"
+#include "footfollow/platform/sim/world_devices.hpp"
 
 namespace ff::program {
 
@@ -63,7 +63,7 @@ class Devices {
   hal::MotorLink* link_ = nullptr;
   // the simulated world (camera and light) and where the simulated base is
   std::unique_ptr<hal::world::PoseSource> pose_;
-  std::unique_ptr<platform::sim::RealtimeWorld> world_;
+  std::unique_ptr<platform::sim::WorldDevices> world_;
   std::unique_ptr<hal::Camera> v4l2_;
   hal::Camera* camera_ = nullptr;
   std::unique_ptr<hal::LightSensor> iio_;

@@ -16,6 +16,7 @@
 #include "footfollow/platform/follow_stack.hpp"
 #include "footfollow/platform/sim/frame_truth.hpp"
 #include "footfollow/platform/sim/pose_history.hpp"
+#include "footfollow/platform/sim/world_devices.hpp"
 #include "footfollow/platform/sim/run_stats.hpp"
 #include "footfollow/platform/sim/sim_base.hpp"
 #include "footfollow/platform/sim/sim_devices.hpp"
@@ -30,11 +31,10 @@ struct SimRun::Impl {
   SimRunConfig cfg;
   SimDevicePlan plan;               // everything derived from the config (sim_devices.hpp)
   hal::SimClock clock{hal::SimClock::Mode::kAutoAdvance, 0};
-  std::optional<hal::world::World> world;
-  std::unique_ptr<hal::world::WorldRenderer> renderer;
   PoseHistory poses;
-  std::unique_ptr<hal::sim::WorldCamera> camera;
-  std::optional<hal::world::WorldLightSensor> light;
+  std::unique_ptr<WorldDevices> devices;  // the world, its camera and light sensor
+  hal::sim::WorldCamera* camera = nullptr;
+  hal::world::WorldLightSensor* light = nullptr;
   std::unique_ptr<SimBase> base;    // the fake Pioneer or the fake drives, with the program's link
   std::unique_ptr<FollowStack> stack;
   FailureMonitor monitor{};
@@ -66,17 +66,12 @@ Status SimRun::Impl::open(std::string* why) {
     return fail(f);
   };
   const char* w = nullptr;
-  auto wr = hal::world::World::create(scenarioWorld(plan.scenario), &w);
-  if (!wr) return bad(w ? w : "sim: bad world");
-  world.emplace(*wr);
-  auto r = hal::world::WorldRenderer::create(*world, plan.render, &w);
-  if (!r) return bad(w ? w : "sim: bad camera");
-  renderer = std::move(*r);
-  camera = std::make_unique<hal::sim::WorldCamera>(*renderer, poses, clock, plan.camera);
-  auto lm = hal::world::LightSensorModel::create(plan.light, &w);
-  if (!lm) return bad(w ? w : "sim: bad light sensor");
-  light.emplace(world->illumination(), clock, poses, *lm);
   std::string bw;
+  auto d = WorldDevices::create(plan, clock, poses, &bw);
+  if (!d) return bad(bw, d.error());
+  devices = std::move(*d);
+  camera = &devices->camera();
+  light = &devices->light();
   auto b = makeSimBase(plan, cfg.program, clock, &bw);
   if (!b) return bad(bw, b.error());
   base = std::move(*b);
@@ -89,7 +84,7 @@ Status SimRun::Impl::open(std::string* why) {
   if (auto s = light->open(); !s) return bad("sim: world light sensor failed to open", s.error());
   if (auto s = camera->start(); !s) return bad("sim: world camera failed to start", s.error());
   stack = std::make_unique<FollowStack>();
-  if (auto s = stack->init(plan.stack, StackDevices{&clock, camera.get(), &base->link(), &*light, nullptr}, &w); !s)
+  if (auto s = stack->init(plan.stack, StackDevices{&clock, camera, &base->link(), light, nullptr}, &w); !s)
     return bad(w ? w : "sim: the program refuses its configuration");
   if (auto s = stack->control().begin(); !s) return bad("sim: ENABLE 1 failed", s.error());
   light_next_ns = clock.now_ns();
@@ -137,7 +132,7 @@ Result<bool> SimRun::Impl::runNextEvent() {
 void SimRun::Impl::recordFrame() {
   const hal::world::RenderedFrame& f = camera->lastFrame();
   FrameTruthInputs in{f, poses.robotPose(out.t_capture_ns), stack->followStep().firmware().tracker().last(), out,
-                      stack->control().stopReason(), world->illumination()};
+                      stack->control().stopReason(), devices->world().illumination()};
   last = frameRecord(in, target_m);
   last.frame = out.frame_seq;
   const hal::MotorState& ms = stack->control().lastMotorState();
@@ -215,7 +210,7 @@ double SimRun::targetDistance_m() const noexcept { return impl_->target_m; }
 const hal::world::RenderedFrame& SimRun::lastFrame() const noexcept { return impl_->camera->lastFrame(); }
 const follow::FirmwareStep& SimRun::firmware() const noexcept { return impl_->stack->followStep().firmware(); }
 const FirmwareOutput& SimRun::lastOutput() const noexcept { return impl_->out; }
-const hal::world::World& SimRun::world() const noexcept { return *impl_->world; }
+const hal::world::World& SimRun::world() const noexcept { return impl_->devices->world(); }
 hal::sim::FakePioneer& SimRun::fake() noexcept {
   hal::sim::FakePioneer* p = impl_->base->pioneer();
   FF_EXPECTS(p != nullptr, "SimRun::fake: the base is the fake Pioneer (motor.transport != \"can\")");

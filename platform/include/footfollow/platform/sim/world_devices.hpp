@@ -1,7 +1,8 @@
 #pragma once
-// The simulated world as devices for the real-time program (`footfollow` with camera.backend =
-// "sim" / light.backend = "sim"): the same world, camera rig and light sensor that the lock-step
-// simulator builds (sim_devices.hpp), on the program's real clock, rendering from where the
+// The simulated world as devices: the world, its camera (WorldCamera with the rig of
+// sim_devices.hpp) and its light sensor, built once from a plan. The lock-step simulator
+// (sim_run.hpp) and the real-time program (`footfollow` with camera.backend = "sim" /
+// light.backend = "sim") both use it, each on its own clock, rendering from where the
 // simulated base really is (a PoseSource over the fake Pioneer's ground truth, or the odometry of
 // the fake CiA 402 drives). Not real-time safe (the fakes take locks): a simulator's devices.
 // Thread: create() on the owner; the camera from the vision thread, the light sensor from the
@@ -25,6 +26,8 @@
 #include "footfollow/platform/sim/drives_odometry.hpp"
 
 namespace ff::platform::sim {
+
+struct SimDevicePlan;  // sim_devices.hpp
 
 // The fake Pioneer's true pose, now (its own thread moves it).
 class FakePioneerPose final : public hal::world::PoseSource {
@@ -60,15 +63,19 @@ class DrivesPose final : public hal::world::PoseSource {
   mutable DrivesOdometry odo_;
 };
 
-class RealtimeWorld {
+class WorldDevices {
  public:
-  [[nodiscard]] static Result<std::unique_ptr<RealtimeWorld>> create(const Config& c, hal::Clock& clock,
+  [[nodiscard]] static Result<std::unique_ptr<WorldDevices>> create(const Config& c, hal::Clock& clock,
                                                                      const hal::world::PoseSource& pose, std::string* why);
-  [[nodiscard]] hal::Camera& camera() noexcept { return *camera_; }
-  [[nodiscard]] hal::LightSensor& light() noexcept { return *light_; }
+  [[nodiscard]] static Result<std::unique_ptr<WorldDevices>> create(const SimDevicePlan& plan, hal::Clock& clock,
+                                                                     const hal::world::PoseSource& pose, std::string* why);
+  [[nodiscard]] hal::sim::WorldCamera& camera() noexcept { return *camera_; }
+  [[nodiscard]] const hal::sim::WorldCamera& camera() const noexcept { return *camera_; }
+  [[nodiscard]] hal::world::WorldLightSensor& light() noexcept { return *light_; }
+  [[nodiscard]] const hal::world::World& world() const noexcept { return *world_; }
 
  private:
-  RealtimeWorld() = default;
+  WorldDevices() = default;
   std::optional<hal::world::World> world_;
   std::unique_ptr<hal::world::WorldRenderer> renderer_;
   std::unique_ptr<hal::sim::WorldCamera> camera_;
