@@ -78,6 +78,7 @@ Status FeetTracker::learn(const ImageView& frame, const RectPx& box, const std::
   out_ = {};
   out_.roi = r;
   last_est_ = {};
+  at_bottom_ = false;
   learned_ = true;
   return {};
 }
@@ -141,14 +142,25 @@ void FeetTracker::injectParticles_() noexcept {
   if (out_.frame == 0) return;
   // Recovery (docs/tracking.md): a filter whose confidence fell below recovery_confidence re-draws
   // recovery_fraction of its particles uniformly over the frame, so it can find a foot it lost;
-  // with recovery_min_lux set, only while the light reading is at least that.
-  const bool light_ok = cfg_.recovery_min_lux <= 0.0f || illuminance_lx_ >= cfg_.recovery_min_lux;
+  // with search_min_lux set, only while the light reading is at least that (re-entry too).
+  const bool light_ok = cfg_.search_min_lux <= 0.0f || illuminance_lx_ >= cfg_.search_min_lux;
   if (cfg_.recovery_fraction > 0.0f && light_ok) {
     const RectPx frame_rect{0, 0, width_px_, height_px_};
     for (int f = 0; f < cap::kFeet; ++f) {
       if (!(out_.foot[f].confidence < cfg_.recovery_confidence)) continue;
       ParticleFilter& pf = filters_[f];
       pf.respawn(static_cast<int>(cfg_.recovery_fraction * static_cast<float>(pf.size()) + 0.5f), frame_rect);
+    }
+  }
+  // Re-entry: the feet left at the image bottom; a filter that lost them waits there for them.
+  // Over the whole width: splitting it at the last dividing line measured worse (docs/tracking.md).
+  if (cfg_.reentry_fraction > 0.0f && light_ok && at_bottom_) {
+    const int band = cfg_.reentry_band_px < height_px_ ? cfg_.reentry_band_px : height_px_;
+    const RectPx rows{0, height_px_ - band, width_px_, height_px_};
+    for (int f = 0; f < cap::kFeet; ++f) {
+      if (!(out_.foot[f].confidence < cfg_.reentry_confidence)) continue;
+      ParticleFilter& pf = filters_[f];
+      pf.respawn(static_cast<int>(cfg_.reentry_fraction * static_cast<float>(pf.size()) + 0.5f), rows);
     }
   }
   // One-foot operation: the hidden filter searches in the band around the visible foot, where the
@@ -274,12 +286,21 @@ Result<TrackOutput> FeetTracker::step(const ImageView& frame, float dt_s) noexce
   }
   o.confidence = o.foot[0].confidence < o.foot[1].confidence ? o.foot[0].confidence : o.foot[1].confidence;
   oneFoot_(o);
+  updateAtBottom_(o);
   o.s_valid = o.foot[0].lowest_valid && o.foot[1].lowest_valid;
   if (o.s_valid) {
     o.s = {0.5f * (o.foot[0].lowest.x_px + o.foot[1].lowest.x_px), 0.5f * (o.foot[0].lowest.y_px + o.foot[1].lowest.y_px)};
   }
   out_ = o;
   return o;
+}
+
+void FeetTracker::updateAtBottom_(const TrackOutput& o) noexcept {
+  // Only both feet seen with confidence move the trigger; in between it keeps its last value.
+  for (const FootOutput& f : o.foot)
+    if (!(f.lowest_valid && !f.hidden && f.confidence >= cfg_.reentry_confidence)) return;
+  const float row = static_cast<float>(height_px_ - cfg_.reentry_band_px);
+  at_bottom_ = o.foot[0].lowest.y_px >= row || o.foot[1].lowest.y_px >= row;
 }
 
 int FeetTracker::hiddenFoot_(const TrackOutput& o) const noexcept {

@@ -35,7 +35,10 @@ const char* TrackerConfig::firstInvalidField() const noexcept {
   if (!finitePos(search_half_height_spreads) || search_half_height_spreads > 100.0f) return "search_half_height_spreads";
   if (!(recovery_fraction >= 0.0f && recovery_fraction <= 1.0f)) return "recovery_fraction";
   if (!(recovery_confidence >= 0.0f && recovery_confidence <= 1.0f)) return "recovery_confidence";
-  if (!(recovery_min_lux >= 0.0f && recovery_min_lux <= 100000.0f)) return "recovery_min_lux";
+  if (!(search_min_lux >= 0.0f && search_min_lux <= 100000.0f)) return "search_min_lux";
+  if (!(reentry_fraction >= 0.0f && reentry_fraction <= 1.0f)) return "reentry_fraction";
+  if (!(reentry_confidence >= 0.0f && reentry_confidence <= 1.0f)) return "reentry_confidence";
+  if (reentry_band_px < 1 || reentry_band_px > cap::kMaxImageHeight_px) return "reentry_band_px";
   if (!(one_foot_ratio >= 0.0f && one_foot_ratio <= 1.0f)) return "one_foot_ratio";
   if (!(one_foot_min_confidence >= 0.0f && one_foot_min_confidence <= 1.0f)) return "one_foot_min_confidence";
   if (!(one_foot_search_fraction >= 0.0f && one_foot_search_fraction <= 1.0f)) return "one_foot_search_fraction";

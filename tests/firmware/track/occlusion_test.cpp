@@ -211,5 +211,70 @@ TEST(Occlusion, OneFootOperationIsDeterministic) {
   EXPECT_EQ(run(), run());
 }
 
+
+// The robot came close: both shoes walk down out of the image bottom, stay below it, then the
+// person walks off (the shoes come back in the lower half and move up). A patch near the shoes'
+// colour lies on the floor at the top right, where the filters drift while the feet are gone.
+struct ReentryRun {
+  float gone_conf[2] = {0, 0};  // the filters' confidence at the end of the absence
+  int s_valid = 0;              // frames of the last 30 with a valid s ...
+  int s_on_feet = 0;            // ... within 12 px of the true s
+};
+
+ReentryRun feetLeaveAtTheBottomAndComeBack(const TrackerConfig& cfg, float lux) {
+  test::Scene sc;
+  sc.patch[0] = 440, sc.patch[1] = 400, sc.patch[2] = 540, sc.patch[3] = 440;
+  auto t = learnedTracker(cfg, sc);
+  t->setIlluminance(lux);
+  ReentryRun r;
+  int k = 0;
+  TrackOutput o{};
+  const auto stepAt = [&](float bottom) {
+    for (auto& shoe : sc.shoe) shoe.bottom_px = bottom;
+    sc.noise_seed = 1300 + static_cast<std::uint64_t>(++k);
+    auto s = t->step(renderYuyv(sc).view, kDt);
+    EXPECT_TRUE(s);
+    if (s) o = *s;
+  };
+  for (int i = 0; i < 20; ++i) stepAt(410.0f);
+  for (int i = 1; i <= 20; ++i) stepAt(410.0f + 100.0f * static_cast<float>(i) / 20.0f);  // to 30 px below the image
+  for (int i = 0; i < 90; ++i) stepAt(510.0f);
+  r.gone_conf[0] = o.foot[0].confidence, r.gone_conf[1] = o.foot[1].confidence;
+  double err = 0.0;
+  for (int i = 1; i <= 60; ++i) {  // back in view at row 400, walking off (up the image)
+    stepAt(400.0f - 1.0f * static_cast<float>(i));
+    if (i <= 30 || !o.s_valid) continue;
+    ++r.s_valid;
+    const PointPx ts = trueS(sc);
+    err = std::hypot(o.s.x_px - ts.x_px, o.s.y_px - ts.y_px);
+    r.s_on_feet += err <= 12.0 ? 1 : 0;
+  }
+  std::printf("reentry %.2f at %.0f lx: confidence while gone %.2f %.2f; after: lowest points (%.0f, %.0f) (%.0f, %.0f), "
+              "shoes at x %.0f %.0f, bottom %.0f; last 30 frames: s valid %d, within 12 px %d (last error %.1f px)\n",
+              cfg.reentry_fraction, lux, r.gone_conf[0], r.gone_conf[1], o.foot[0].lowest.x_px, o.foot[0].lowest.y_px,
+              o.foot[1].lowest.x_px, o.foot[1].lowest.y_px, sc.shoe[0].cx_px, sc.shoe[1].cx_px, sc.shoe[0].bottom_px,
+              r.s_valid, r.s_on_feet, err);
+  return r;
+}
+
+// Without re-entry the filters stay on the patch when the feet come back; with it (and enough
+// light for the search gate) a share of each filter waits in the bottom rows and s is back on the
+// feet. Below the gate it does nothing.
+TEST(Occlusion, FeetThatLeftAtTheBottomAreRefoundWhenThePersonWalksOff) {
+  TrackerConfig off;
+  off.reentry_fraction = 0.0f;
+  TrackerConfig on;
+  on.reentry_fraction = 0.15f;
+  on.reentry_band_px = 240;
+  on.search_min_lux = 10.0f;
+  const ReentryRun a = feetLeaveAtTheBottomAndComeBack(off, 50.0f);
+  const ReentryRun b = feetLeaveAtTheBottomAndComeBack(on, 50.0f);
+  const ReentryRun c = feetLeaveAtTheBottomAndComeBack(on, 5.0f);
+  EXPECT_EQ(a.s_on_feet, 0);
+  EXPECT_EQ(b.s_on_feet, 30);
+  EXPECT_EQ(c.s_on_feet, 0);
+  for (float conf : b.gone_conf) EXPECT_LT(conf, on.reentry_confidence);  // it was the filters' state that triggered it
+}
+
 }  // namespace
 }  // namespace ff::track

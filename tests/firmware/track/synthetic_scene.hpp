@@ -1,6 +1,7 @@
 #pragma once
 // Tiny deterministic renderer for the track tests: a textured floor (two-tone tiles plus pixel
-// noise), optionally a person (two legs in trousers ending in two shoes), a brightness factor.
+// noise, an optional static patch), optionally a person (two legs in trousers ending in two
+// shoes), a brightness factor.
 // Output RGB24 or YUYV (BT.601 limited range, the inverse of colour/yuv_to_rgb.hpp's formula).
 // Test-only (allocates).
 #include <algorithm>
@@ -34,6 +35,10 @@ struct Scene {
   Rgb trouser_rgb{40, 60, 130};
   Rgb floor_a{150, 140, 118}, floor_b{128, 120, 100};
   int tile_px = 16;
+  // A static patch on the floor (x0, y0, x1, y1; empty: none) striped 2 px wide in patch_rgb and
+  // the floor: with the shoes' colour it matches them about half as well as a shoe does.
+  int patch[4] = {0, 0, 0, 0};
+  Rgb patch_rgb{200, 40, 40};
 };
 
 inline bool inShoe(const ShoeSpec& s, int x, int y) {
@@ -53,6 +58,7 @@ inline std::vector<std::uint8_t> renderRgb(const Scene& sc) {
   for (int y = 0; y < sc.height; ++y)
     for (int x = 0; x < sc.width; ++x) {
       Rgb c = ((x / sc.tile_px + y / sc.tile_px) % 2 == 0) ? sc.floor_a : sc.floor_b;
+      if (x >= sc.patch[0] && x < sc.patch[2] && y >= sc.patch[1] && y < sc.patch[3] && (x / 2) % 2 == 0) c = sc.patch_rgb;
       if (sc.person) {
         for (int f = 0; f < 2; ++f) {
           if (inShoe(sc.shoe[f], x, y)) c = sc.shoe[f].covered ? sc.trouser_rgb : sc.shoe_rgb;

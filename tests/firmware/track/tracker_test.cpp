@@ -59,6 +59,10 @@ TEST(TrackerConfig, DefaultsAreValidAndBadFieldsAreNamed) {
   EXPECT_EQ(bad([](TrackerConfig& k) { k.pool_radius_px = 3; k.roi_margin_px = 2; }), "roi_margin_px");
   EXPECT_EQ(bad([](TrackerConfig& k) { k.background.frames = 17; }), "background.frames");
   EXPECT_EQ(bad([](TrackerConfig& k) { k.lowest_threshold = -1.0f; }), "lowest_threshold");
+  EXPECT_EQ(bad([](TrackerConfig& k) { k.search_min_lux = NAN; }), "search_min_lux");
+  EXPECT_EQ(bad([](TrackerConfig& k) { k.reentry_fraction = 1.5f; }), "reentry_fraction");
+  EXPECT_EQ(bad([](TrackerConfig& k) { k.reentry_confidence = -0.1f; }), "reentry_confidence");
+  EXPECT_EQ(bad([](TrackerConfig& k) { k.reentry_band_px = 0; }), "reentry_band_px");
   TrackerConfig k;
   k.hprime_smoothing_bins = 99;
   auto t = std::make_unique<FeetTracker>();
@@ -342,7 +346,7 @@ int feetRefoundAfterAJump(float recovery_fraction, int frames, float min_lux = 0
                           float lux = std::numeric_limits<float>::quiet_NaN()) {
   TrackerConfig cfg;
   cfg.recovery_fraction = recovery_fraction;
-  cfg.recovery_min_lux = min_lux;
+  cfg.search_min_lux = min_lux;
   test::Scene sc;
   walk(sc, 0.0);
   const TrackOutput o = standAndTrack(cfg, shoesBox(sc), 200.0f, frames, sc, lux);
@@ -356,7 +360,7 @@ TEST(FeetTracker, RecoveryRefindsFeetThatJumped) {
   EXPECT_EQ(feetRefoundAfterAJump(0.1f, 60), 2);
 }
 
-// recovery_min_lux: below the gate, or with no reading, the filters do not recover (as with
+// search_min_lux: below the gate, or with no reading, the filters do not recover (as with
 // recovery off); at or above it they do.
 TEST(FeetTracker, RecoveryWaitsForEnoughLight) {
   const float nan = std::numeric_limits<float>::quiet_NaN();

@@ -85,8 +85,8 @@ class FeetTracker {
                              int mask_stride = 0) noexcept;
   [[nodiscard]] bool learned() const noexcept { return learned_; }
   void forget() noexcept { learned_ = false; }  // back to acquisition; the background is kept
-  // The light reading of the coming steps (lx; NaN: unknown or failed). Only the recovery gate
-  // (recovery_min_lux) reads it.
+  // The light reading of the coming steps (lx; NaN: unknown or failed). Only the search gate of
+  // recovery and re-entry (search_min_lux) reads it.
   void setIlluminance(float lux) noexcept { illuminance_lx_ = lux; }
 
   // One vision step. Errors: kNoTarget (not learned), kBadFrame (invalid or size differs from
@@ -131,6 +131,8 @@ class FeetTracker {
   PointPx two_foot_centroid_[cap::kFeet]{};  // each filter's centroid when both were last seen (px)
   [[nodiscard]] int hiddenFoot_(const TrackOutput& o) const noexcept;  // -1: both visible
   bool offset_valid_ = false;
+  void updateAtBottom_(const TrackOutput& o) noexcept;  // the re-entry trigger
+  bool at_bottom_ = false;      // re-entry: the feet were last seen confidently at the image bottom
 };
 
 }  // namespace ff::track

@@ -64,7 +64,10 @@ constexpr void visitParams(TrackerConfig& c, V&& v) {
   v(c.search_half_height_spreads, Spec{"search_half_height_spreads", "spreads", 0.1, 100, "search band half height (its y spreads)"});
   v(c.recovery_fraction, Spec{"recovery_fraction", "", 0, 1, "particles re-drawn over the frame when unsure (0: off, the paper)"});
   v(c.recovery_confidence, Spec{"recovery_confidence", "", 0, 1, "recovery below this filter confidence"});
-  v(c.recovery_min_lux, Spec{"recovery_min_lux", "lx", 0, 100000, "recovery only while the light reading is at least this (0: at any light)"});
+  v(c.search_min_lux, Spec{"search_min_lux", "lx", 0, 100000, "recovery and re-entry only while the light reading is at least this (0: at any light)"});
+  v(c.reentry_fraction, Spec{"reentry_fraction", "", 0, 1, "particles re-drawn in the bottom rows after the feet left there (0: off)"});
+  v(c.reentry_confidence, Spec{"reentry_confidence", "", 0, 1, "re-entry: feet at least this confident set the trigger; filters below it re-draw"});
+  v(c.reentry_band_px, Spec{"reentry_band_px", "px", 1, cap::kMaxImageHeight_px, "re-entry: the bottom rows that trigger it and where it re-draws"});
   v(c.one_foot_ratio, Spec{"one_foot_ratio", "", 0, 1, "a foot below this x the other's confidence is hidden (0: off)"});
   v(c.one_foot_min_confidence, Spec{"one_foot_min_confidence", "", 0, 1, "... while the other's is at least this"});
   v(c.one_foot_search_fraction, Spec{"one_foot_search_fraction", "", 0, 1, "hidden filter's particles re-drawn where it should re-appear"});
