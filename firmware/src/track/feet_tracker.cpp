@@ -138,30 +138,27 @@ RectPx searchBand(const FilterEstimate& e, const TrackerConfig& cfg, int width_p
 }
 }  // namespace
 
+void FeetTracker::respawnUnsure_(float fraction, float below_confidence, const RectPx& r) noexcept {
+  for (int f = 0; f < cap::kFeet; ++f) {
+    if (!(out_.foot[f].confidence < below_confidence)) continue;
+    ParticleFilter& pf = filters_[f];
+    pf.respawn(static_cast<int>(fraction * static_cast<float>(pf.size()) + 0.5f), r);
+  }
+}
+
 void FeetTracker::injectParticles_() noexcept {
   if (out_.frame == 0) return;
   // Recovery (docs/tracking.md): a filter whose confidence fell below recovery_confidence re-draws
   // recovery_fraction of its particles uniformly over the frame, so it can find a foot it lost;
   // with search_min_lux set, only while the light reading is at least that (re-entry too).
   const bool light_ok = cfg_.search_min_lux <= 0.0f || illuminance_lx_ >= cfg_.search_min_lux;
-  if (cfg_.recovery_fraction > 0.0f && light_ok) {
-    const RectPx frame_rect{0, 0, width_px_, height_px_};
-    for (int f = 0; f < cap::kFeet; ++f) {
-      if (!(out_.foot[f].confidence < cfg_.recovery_confidence)) continue;
-      ParticleFilter& pf = filters_[f];
-      pf.respawn(static_cast<int>(cfg_.recovery_fraction * static_cast<float>(pf.size()) + 0.5f), frame_rect);
-    }
-  }
+  if (cfg_.recovery_fraction > 0.0f && light_ok)
+    respawnUnsure_(cfg_.recovery_fraction, cfg_.recovery_confidence, {0, 0, width_px_, height_px_});
   // Re-entry: the feet left at the image bottom; a filter that lost them waits there for them.
   // Over the whole width: splitting it at the last dividing line measured worse (docs/tracking.md).
   if (cfg_.reentry_fraction > 0.0f && light_ok && at_bottom_) {
     const int band = cfg_.reentry_band_px < height_px_ ? cfg_.reentry_band_px : height_px_;
-    const RectPx rows{0, height_px_ - band, width_px_, height_px_};
-    for (int f = 0; f < cap::kFeet; ++f) {
-      if (!(out_.foot[f].confidence < cfg_.reentry_confidence)) continue;
-      ParticleFilter& pf = filters_[f];
-      pf.respawn(static_cast<int>(cfg_.reentry_fraction * static_cast<float>(pf.size()) + 0.5f), rows);
-    }
+    respawnUnsure_(cfg_.reentry_fraction, cfg_.reentry_confidence, {0, height_px_ - band, width_px_, height_px_});
   }
   // One-foot operation: the hidden filter searches in the band around the visible foot, where the
   // hidden one re-appears (beside it, or from behind its leg).

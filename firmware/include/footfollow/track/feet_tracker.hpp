@@ -108,6 +108,8 @@ class FeetTracker {
   [[nodiscard]] bool frameMatches_(const ImageView& f) const noexcept;
   void measure_(ParticleFilter& pf) noexcept;
   void injectParticles_() noexcept;                       // recovery and the exclusion search (after predict)
+  // Each filter below below_confidence re-draws fraction of its particles uniformly over r.
+  void respawnUnsure_(float fraction, float below_confidence, const RectPx& r) noexcept;
   void weighFilters_(FilterEstimate (&est)[cap::kFeet]) noexcept;  // weights, with the exclusion prior
 
   TrackerConfig cfg_{};
