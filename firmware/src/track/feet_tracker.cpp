@@ -296,7 +296,7 @@ void FeetTracker::updateAtBottom_(const TrackOutput& o) noexcept {
   // Only both feet seen with confidence move the trigger; in between it keeps its last value.
   for (const FootOutput& f : o.foot)
     if (!(f.lowest_valid && !f.hidden && f.confidence >= cfg_.reentry_confidence)) return;
-  const float row = static_cast<float>(height_px_ - cfg_.reentry_band_px);
+  const float row = static_cast<float>(height_px_ - cfg_.reentry_trigger_px);
   at_bottom_ = o.foot[0].lowest.y_px >= row || o.foot[1].lowest.y_px >= row;
 }
 

@@ -39,6 +39,7 @@ const char* TrackerConfig::firstInvalidField() const noexcept {
   if (!(reentry_fraction >= 0.0f && reentry_fraction <= 1.0f)) return "reentry_fraction";
   if (!(reentry_confidence >= 0.0f && reentry_confidence <= 1.0f)) return "reentry_confidence";
   if (reentry_band_px < 1 || reentry_band_px > cap::kMaxImageHeight_px) return "reentry_band_px";
+  if (reentry_trigger_px < 1 || reentry_trigger_px > cap::kMaxImageHeight_px) return "reentry_trigger_px";
   if (!(one_foot_ratio >= 0.0f && one_foot_ratio <= 1.0f)) return "one_foot_ratio";
   if (!(one_foot_min_confidence >= 0.0f && one_foot_min_confidence <= 1.0f)) return "one_foot_min_confidence";
   if (!(one_foot_search_fraction >= 0.0f && one_foot_search_fraction <= 1.0f)) return "one_foot_search_fraction";

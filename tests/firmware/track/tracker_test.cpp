@@ -63,6 +63,7 @@ TEST(TrackerConfig, DefaultsAreValidAndBadFieldsAreNamed) {
   EXPECT_EQ(bad([](TrackerConfig& k) { k.reentry_fraction = 1.5f; }), "reentry_fraction");
   EXPECT_EQ(bad([](TrackerConfig& k) { k.reentry_confidence = -0.1f; }), "reentry_confidence");
   EXPECT_EQ(bad([](TrackerConfig& k) { k.reentry_band_px = 0; }), "reentry_band_px");
+  EXPECT_EQ(bad([](TrackerConfig& k) { k.reentry_trigger_px = cap::kMaxImageHeight_px + 1; }), "reentry_trigger_px");
   TrackerConfig k;
   k.hprime_smoothing_bins = 99;
   auto t = std::make_unique<FeetTracker>();

@@ -67,7 +67,8 @@ constexpr void visitParams(TrackerConfig& c, V&& v) {
   v(c.search_min_lux, Spec{"search_min_lux", "lx", 0, 100000, "recovery and re-entry only while the light reading is at least this (0: at any light)"});
   v(c.reentry_fraction, Spec{"reentry_fraction", "", 0, 1, "particles re-drawn in the bottom rows after the feet left there (0: off)"});
   v(c.reentry_confidence, Spec{"reentry_confidence", "", 0, 1, "re-entry: feet at least this confident set the trigger; filters below it re-draw"});
-  v(c.reentry_band_px, Spec{"reentry_band_px", "px", 1, cap::kMaxImageHeight_px, "re-entry: the bottom rows that trigger it and where it re-draws"});
+  v(c.reentry_band_px, Spec{"reentry_band_px", "px", 1, cap::kMaxImageHeight_px, "re-entry: the bottom rows where it re-draws"});
+  v(c.reentry_trigger_px, Spec{"reentry_trigger_px", "px", 1, cap::kMaxImageHeight_px, "re-entry: a confident lowest point in these bottom rows sets it"});
   v(c.one_foot_ratio, Spec{"one_foot_ratio", "", 0, 1, "a foot below this x the other's confidence is hidden (0: off)"});
   v(c.one_foot_min_confidence, Spec{"one_foot_min_confidence", "", 0, 1, "... while the other's is at least this"});
   v(c.one_foot_search_fraction, Spec{"one_foot_search_fraction", "", 0, 1, "hidden filter's particles re-drawn where it should re-appear"});
