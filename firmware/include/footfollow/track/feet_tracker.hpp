@@ -14,7 +14,8 @@
 // Image convention (core/image.hpp): origin top-left, x right, y down; "left" is the foot with
 // the smaller x in the image. Outputs are finite or flagged invalid; a NaN never leaves.
 // Thread: one vision thread owns the tracker. Nothing allocates after construction.
-// Deterministic: the same frames, dt and seed give bit-identical outputs on every architecture.
+// Deterministic: the same frames, dt, light readings and seed give bit-identical outputs on every
+// architecture.
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -107,7 +108,7 @@ class FeetTracker {
  private:
   [[nodiscard]] bool frameMatches_(const ImageView& f) const noexcept;
   void measure_(ParticleFilter& pf) noexcept;
-  void injectParticles_() noexcept;                       // recovery and the exclusion search (after predict)
+  void injectParticles_() noexcept;  // recovery, re-entry, one-foot and exclusion searches (after predict)
   // Each filter below below_confidence re-draws fraction of its particles uniformly over r.
   void respawnUnsure_(float fraction, float below_confidence, const RectPx& r) noexcept;
   void weighFilters_(FilterEstimate (&est)[cap::kFeet]) noexcept;  // weights, with the exclusion prior
