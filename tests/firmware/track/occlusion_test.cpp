@@ -211,10 +211,9 @@ TEST(Occlusion, OneFootOperationIsDeterministic) {
   EXPECT_EQ(run(), run());
 }
 
-
 // The robot came close: both shoes walk down out of the image bottom, stay below it, then the
 // person walks off (the shoes come back in the lower half and move up). A patch near the shoes'
-// colour lies on the floor at the top right, where the filters drift while the feet are gone.
+// colour lies on the floor at the lower right, where the filters drift while the feet are gone.
 struct ReentryRun {
   float gone_conf[2] = {0, 0};  // the filters' confidence at the end of the absence
   int s_valid = 0;              // frames of the last 30 with a valid s ...
